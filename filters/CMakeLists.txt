@@ -1,0 +1,1 @@
+# filters: filled in by its owner

@@ -1,0 +1,1 @@
+# registration: filled in by its owner
