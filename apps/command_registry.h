@@ -34,6 +34,6 @@ struct CommandRegistration {
 }  // namespace apps
 }  // namespace polarscan
 
-/** \brief Declares a subcommand in one apps/commands/*.cpp file: POLARSCAN_COMMAND(match, "summary", runMatch). */
+/** \brief Declares a subcommand in one file of apps/commands/: POLARSCAN_COMMAND(match, "summary", runMatch). */
 #define POLARSCAN_COMMAND(NAME, SUMMARY, FN) \
   static const ::polarscan::apps::CommandRegistration polarscan_command_##NAME(#NAME, SUMMARY, FN)
