@@ -1,5 +1,7 @@
 #include <polarscan/simulation/ray_caster.h>
 
+#include <polarscan/simulation/portable_random.h>
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -14,6 +16,15 @@ Pose2 relativePose(const Pose2& a, const Pose2& b) {
   r.x = c * dx + s * dy;
   r.y = -s * dx + c * dy;
   r.theta = std::atan2(std::sin(b.theta - a.theta), std::cos(b.theta - a.theta));
+  return r;
+}
+
+Pose2 composePose(const Pose2& a, const Pose2& b) {
+  const double c = std::cos(a.theta), s = std::sin(a.theta);
+  Pose2 r;
+  r.x = a.x + c * b.x - s * b.y;
+  r.y = a.y + s * b.x + c * b.y;
+  r.theta = std::atan2(std::sin(a.theta + b.theta), std::cos(a.theta + b.theta));
   return r;
 }
 
@@ -63,7 +74,6 @@ PolarScan castScan(const Scene& scene, const Pose2& pose, const RangeSensor& sen
   sensor.geometry.validate();
   if (sensor.noise_sigma < 0.0) throw std::invalid_argument("castScan: noise_sigma must be >= 0");
   if (sensor.noise_sigma > 0.0 && rng == nullptr) throw std::invalid_argument("castScan: noise needs an rng");
-  std::normal_distribution<double> noise(0.0, sensor.noise_sigma);
   PolarScan scan;
   scan.geometry = sensor.geometry;
   scan.ranges.assign(sensor.geometry.beam_count, std::numeric_limits<float>::quiet_NaN());
@@ -71,7 +81,7 @@ PolarScan castScan(const Scene& scene, const Pose2& pose, const RangeSensor& sen
   for (std::size_t i = 0; i < sensor.geometry.beam_count; ++i) {
     double r = castRay(scene, origin, pose.theta + sensor.geometry.bearing(i));
     if (!std::isfinite(r) || r > sensor.range_max) continue;
-    if (sensor.noise_sigma > 0.0) r += noise(*rng);
+    if (sensor.noise_sigma > 0.0) r += sensor.noise_sigma * standardNormal(*rng);
     if (r < sensor.range_min || r > sensor.range_max) continue;
     scan.ranges[i] = static_cast<float>(r);
   }

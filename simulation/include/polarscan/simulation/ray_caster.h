@@ -20,6 +20,9 @@ struct Pose2 {
 /** \brief The pose of `b` expressed in the frame of `a` (a^-1 * b). */
 Pose2 relativePose(const Pose2& a, const Pose2& b);
 
+/** \brief The pose `b`, given in the frame of `a`, in the frame `a` is given in (a * b); inverse of relativePose. */
+Pose2 composePose(const Pose2& a, const Pose2& b);
+
 /** \brief A wall: the line segment from a to b [m, world frame]. */
 struct WallSegment {
   Eigen::Vector2d a;
@@ -50,7 +53,8 @@ struct RangeSensor {
 };
 
 /** \brief Ray-casts every beam of `sensor` from `pose` into `scene`: nearest hit, NaN for no return.
-  * `rng` is used only when sensor.noise_sigma > 0 (it may then not be null).
+  * `rng` is used only when sensor.noise_sigma > 0 (it may then not be null); the noise is drawn with
+  * standardNormal() (portable_random.h), one draw per beam with a return, so it is reproducible.
   */
 PolarScan castScan(const Scene& scene, const Pose2& pose, const RangeSensor& sensor, std::mt19937* rng = nullptr);
 
