@@ -1,0 +1,96 @@
+#pragma once
+
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include <pcl/io/pcd_io.h>
+
+#include <polarscan/common/scan_cloud.h>
+#include <polarscan/io/scan_pcd.h>
+
+namespace polarscan {
+namespace io {
+namespace detail {
+
+/** \brief The geometry of a `# polarscan` header line, if the file has one.
+  * \throws FormatError when the file cannot be read, is empty, or the line is malformed. */
+std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path);
+
+/** \brief Inserts the `# polarscan` line after the first header line of a PCD file written by PCL. */
+void insertScanPCDGeometry(const std::string& path, const ScanGeometry& geometry);
+
+/** \brief Puts each point of a cloud on its beam of `geometry`, NaN placeholders elsewhere.
+  * \throws ScanModelError when a point is off the grid or two share a beam. */
+template <typename PointT>
+void placeOnBeams(const pcl::PointCloud<PointT>& cloud, const ScanGeometry& geometry, pcl::PointCloud<PointT>& out) {
+  ScanCloudOptions options;
+  options.min_valid_points = 0;
+  // toPolarScan validates the bearings and fills the beams in cloud order; the k-th point with a finite,
+  // positive range therefore belongs to the k-th finite beam.
+  const PolarScan polar = ::polarscan::toPolarScan(cloud, geometry, options);
+  PointT placeholder{};
+  placeholder.x = placeholder.y = placeholder.z = std::numeric_limits<float>::quiet_NaN();
+  out.clear();
+  out.resize(geometry.beam_count, placeholder);
+  std::size_t beam = 0;
+  for (const PointT& p : cloud) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || std::hypot(p.x, p.y) <= 0.0f) continue;
+    while (!std::isfinite(polar.ranges[beam])) ++beam;
+    out[beam++] = p;
+  }
+  out.width = static_cast<std::uint32_t>(geometry.beam_count);
+  out.height = 1;
+  out.is_dense = false;
+}
+
+}  // namespace detail
+
+template <typename PointT>
+void saveScanPCD(const std::string& path, const pcl::PointCloud<PointT>& cloud, const ScanGeometry& geometry,
+                 bool binary) {
+  geometry.validate();
+  pcl::PointCloud<PointT> per_beam;
+  if (cloud.size() == geometry.beam_count) {
+    per_beam = cloud;
+    per_beam.width = static_cast<std::uint32_t>(cloud.size());
+    per_beam.height = 1;
+    per_beam.is_dense = false;
+  } else {
+    detail::placeOnBeams(cloud, geometry, per_beam);
+  }
+  pcl::PCDWriter writer;
+  // 9 significant digits make every float read back bit-identically.
+  const int rc = binary ? writer.writeBinary(path, per_beam) : writer.writeASCII(path, per_beam, 9);
+  if (rc != 0) throw FormatError(path, 0, "cannot write PCD file");
+  detail::insertScanPCDGeometry(path, geometry);
+}
+
+template <typename PointT>
+ScanGeometry loadScanPCD(const std::string& path, pcl::PointCloud<PointT>& cloud) {
+  const std::optional<ScanGeometry> stored = detail::readScanPCDGeometry(path);
+  pcl::PointCloud<PointT> raw;
+  if (pcl::io::loadPCDFile(path, raw) != 0) throw FormatError(path, 0, "not a readable PCD file (PCL's reader failed)");
+  try {
+    const ScanGeometry geometry = stored ? *stored : inferScanGeometry(raw);
+    if (raw.size() > geometry.beam_count)
+      throw ScanModelError("the file has " + std::to_string(raw.size()) + " points for " +
+                           std::to_string(geometry.beam_count) + " beams");
+    if (raw.size() == geometry.beam_count) {
+      cloud = std::move(raw);
+      cloud.width = static_cast<std::uint32_t>(cloud.size());
+      cloud.height = 1;
+      cloud.is_dense = false;
+    } else {
+      detail::placeOnBeams(raw, geometry, cloud);
+    }
+    return geometry;
+  } catch (const FormatError&) {
+    throw;
+  } catch (const ScanModelError& e) {
+    throw FormatError(path, 0, e.what());
+  }
+}
+
+}  // namespace io
+}  // namespace polarscan

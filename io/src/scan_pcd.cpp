@@ -1,0 +1,94 @@
+#include <polarscan/io/scan_pcd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include <pcl/point_types.h>
+
+namespace polarscan {
+namespace io {
+namespace detail {
+
+namespace {
+const char kTag[] = "# polarscan";
+
+ScanGeometry parseGeometryLine(const std::string& path, std::size_t line, const std::string& text) {
+  const std::string expected = "expected '# polarscan angle_min=<rad> angle_increment=<rad> beams=<N>', got '" + text + "'";
+  std::istringstream in(text.substr(sizeof(kTag) - 1));
+  ScanGeometry g;
+  bool has_min = false, has_inc = false, has_beams = false;
+  std::string token;
+  while (in >> token) {
+    const std::size_t eq = token.find('=');
+    if (eq == std::string::npos) throw FormatError(path, line, expected);
+    const std::string key = token.substr(0, eq);
+    const std::string value = token.substr(eq + 1);
+    char* end = nullptr;
+    if (key == "angle_min") {
+      g.angle_min = std::strtod(value.c_str(), &end);
+      has_min = true;
+    } else if (key == "angle_increment") {
+      g.angle_increment = std::strtod(value.c_str(), &end);
+      has_inc = true;
+    } else if (key == "beams") {
+      const long long n = std::strtoll(value.c_str(), &end, 10);
+      g.beam_count = n < 0 ? 0 : static_cast<std::size_t>(n);
+      has_beams = true;
+    } else {
+      continue;  // later versions may add keys
+    }
+    if (value.empty() || *end != '\0') throw FormatError(path, line, key + " is not a number in " + expected);
+  }
+  if (!has_min || !has_inc || !has_beams) throw FormatError(path, line, expected);
+  try {
+    g.validate();
+  } catch (const ScanModelError& e) {
+    throw FormatError(path, line, e.what());
+  }
+  return g;
+}
+}  // namespace
+
+std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw FormatError(path, 0, "cannot open file");
+  if (in.peek() == std::ifstream::traits_type::eof()) throw FormatError(path, 0, "file is empty");
+  std::string text;
+  for (std::size_t line = 1; std::getline(in, text); ++line) {
+    if (!text.empty() && text.back() == '\r') text.pop_back();
+    if (text.rfind(kTag, 0) == 0) return parseGeometryLine(path, line, text);
+    if (text.rfind("DATA", 0) == 0) break;  // end of the header
+  }
+  return std::nullopt;
+}
+
+void insertScanPCDGeometry(const std::string& path, const ScanGeometry& geometry) {
+  std::string content;
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw FormatError(path, 0, "cannot reopen the PCD file just written");
+    content.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  char line[160];
+  std::snprintf(line, sizeof(line), "%s angle_min=%.17g angle_increment=%.17g beams=%zu\n", kTag, geometry.angle_min,
+                geometry.angle_increment, geometry.beam_count);
+  const std::size_t first_eol = content.find('\n');
+  content.insert(first_eol == std::string::npos ? 0 : first_eol + 1, line);
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << content;
+  if (!out) throw FormatError(path, 0, "cannot write PCD file");
+}
+
+}  // namespace detail
+
+#define POLARSCAN_INSTANTIATE_SCAN_PCD(T)                                                                \
+  template void saveScanPCD<T>(const std::string&, const pcl::PointCloud<T>&, const ScanGeometry&, bool); \
+  template ScanGeometry loadScanPCD<T>(const std::string&, pcl::PointCloud<T>&);
+POLARSCAN_INSTANTIATE_SCAN_PCD(pcl::PointXYZ)
+POLARSCAN_INSTANTIATE_SCAN_PCD(pcl::PointXYZI)
+POLARSCAN_INSTANTIATE_SCAN_PCD(pcl::PointXYZRGB)
+
+}  // namespace io
+}  // namespace polarscan
