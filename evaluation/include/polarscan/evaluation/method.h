@@ -1,0 +1,67 @@
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#if POLARSCAN_EVALUATION_HAS_RESTORATION
+#include <polarscan/filters/scan_restoration.h>
+#else
+// Transitional until filters/ provides ScanRestoration: the same enumerators, restoration unavailable.
+namespace polarscan {
+enum class Interpolation { kLinear, kNearest, kPolynomial, kCartesian };
+}  // namespace polarscan
+#endif
+
+namespace polarscan {
+namespace evaluation {
+
+/** \brief A method string, matcher or interpolation name that cannot be parsed; the message names it. */
+class MethodError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+/** \brief The scan matcher of a method. */
+enum class MatcherKind {
+  kPsm,    ///< polarscan::PolarScanMatching (Diosi & Kleeman 2007)
+  kIcp,    ///< pcl::IterativeClosestPoint, SVD point-to-point in 3D on the NaN-free clouds
+  kIcp2d,  ///< pcl::IterativeClosestPoint with pcl::registration::TransformationEstimation2D
+  kNdt2d,  ///< pcl::NormalDistributionsTransform2D (Biber & Strasser 2003)
+};
+
+/** \brief What `polarscan eval` and `polarscan match` run: a matcher, optionally after restoring both
+  * scans with ScanRestoration (Lee et al. 2013, Section 3) and the given interpolation (Section 3.4).
+  *
+  * Written `MATCHER[+INTERPOLATION]`: matcher `psm`, `icp`, `icp2d`, `ndt2d`; interpolation `linear`,
+  * `nearest`, `polynomial`, `cartesian`; e.g. "psm", "psm+linear", "icp+cartesian".
+  */
+struct Method {
+  MatcherKind matcher = MatcherKind::kPsm;
+  /** \brief Restoration run on both scans before matching; none when empty. */
+  std::optional<Interpolation> restore;
+};
+
+bool operator==(const Method& a, const Method& b);
+inline bool operator!=(const Method& a, const Method& b) { return !(a == b); }
+
+/** \brief "psm", "icp", "icp2d" or "ndt2d". */
+std::string toString(MatcherKind matcher);
+/** \brief The method string, e.g. "psm+linear"; parseMethod(toString(m)) == m. */
+std::string toString(const Method& method);
+
+/** \brief Parses a matcher name (case-sensitive). \throws MethodError listing the valid names. */
+MatcherKind parseMatcherKind(const std::string& name);
+/** \brief Parses `MATCHER[+INTERPOLATION]`. \throws MethodError naming the bad part and the valid names. */
+Method parseMethod(const std::string& text);
+/** \brief Parses a comma-separated list ("psm,psm+linear,icp"); empty items and duplicates are errors.
+  * \throws MethodError. */
+std::vector<Method> parseMethodList(const std::string& text);
+
+/** \brief All PSM variants (psm, psm+linear, psm+nearest, psm+polynomial, psm+cartesian), then icp and
+  * icp+linear: the default of `polarscan eval`. */
+std::vector<Method> defaultMethods();
+
+}  // namespace evaluation
+}  // namespace polarscan

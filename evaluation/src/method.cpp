@@ -1,0 +1,109 @@
+#include <polarscan/evaluation/method.h>
+
+#include <algorithm>
+#include <array>
+#include <utility>
+
+namespace polarscan {
+namespace evaluation {
+
+namespace {
+
+const std::array<std::pair<MatcherKind, const char*>, 4> kMatcherNames{{
+    {MatcherKind::kPsm, "psm"},
+    {MatcherKind::kIcp, "icp"},
+    {MatcherKind::kIcp2d, "icp2d"},
+    {MatcherKind::kNdt2d, "ndt2d"},
+}};
+
+const std::array<std::pair<Interpolation, const char*>, 4> kInterpolationNames{{
+    {Interpolation::kLinear, "linear"},
+    {Interpolation::kNearest, "nearest"},
+    {Interpolation::kPolynomial, "polynomial"},
+    {Interpolation::kCartesian, "cartesian"},
+}};
+
+template <typename Table>
+std::string joinNames(const Table& table) {
+  std::string out;
+  for (const auto& entry : table) out += (out.empty() ? "" : ", ") + std::string(entry.second);
+  return out;
+}
+
+Interpolation parseInterpolationName(const std::string& name, const std::string& method) {
+  for (const auto& entry : kInterpolationNames)
+    if (name == entry.second) return entry.first;
+  throw MethodError("method '" + method + "': unknown interpolation '" + name + "' (valid: " +
+                    joinNames(kInterpolationNames) + ")");
+}
+
+std::string interpolationName(Interpolation interpolation) {
+  for (const auto& entry : kInterpolationNames)
+    if (interpolation == entry.first) return entry.second;
+  return "?";
+}
+
+}  // namespace
+
+bool operator==(const Method& a, const Method& b) { return a.matcher == b.matcher && a.restore == b.restore; }
+
+std::string toString(MatcherKind matcher) {
+  for (const auto& entry : kMatcherNames)
+    if (matcher == entry.first) return entry.second;
+  return "?";
+}
+
+std::string toString(const Method& method) {
+  std::string out = toString(method.matcher);
+  if (method.restore) out += "+" + interpolationName(*method.restore);
+  return out;
+}
+
+MatcherKind parseMatcherKind(const std::string& name) {
+  for (const auto& entry : kMatcherNames)
+    if (name == entry.second) return entry.first;
+  throw MethodError("unknown matcher '" + name + "' (valid: " + joinNames(kMatcherNames) + ")");
+}
+
+Method parseMethod(const std::string& text) {
+  const auto plus = text.find('+');
+  const std::string matcher = text.substr(0, plus);
+  if (matcher.empty()) throw MethodError("method '" + text + "': missing matcher before '+' (valid: " +
+                                         joinNames(kMatcherNames) + ")");
+  Method method;
+  try {
+    method.matcher = parseMatcherKind(matcher);
+  } catch (const MethodError& e) {
+    throw MethodError("method '" + text + "': " + e.what());
+  }
+  if (plus != std::string::npos) method.restore = parseInterpolationName(text.substr(plus + 1), text);
+  return method;
+}
+
+std::vector<Method> parseMethodList(const std::string& text) {
+  std::vector<Method> methods;
+  std::size_t begin = 0;
+  while (true) {
+    const auto comma = text.find(',', begin);
+    const std::string item = text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+    if (item.empty()) throw MethodError("method list '" + text + "': empty item");
+    const Method method = parseMethod(item);
+    if (std::find(methods.begin(), methods.end(), method) != methods.end())
+      throw MethodError("method list '" + text + "': '" + item + "' appears twice");
+    methods.push_back(method);
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
+  }
+  return methods;
+}
+
+std::vector<Method> defaultMethods() {
+  std::vector<Method> methods{{MatcherKind::kPsm, std::nullopt}};
+  for (const auto& entry : kInterpolationNames) methods.push_back({MatcherKind::kPsm, entry.first});
+  methods.push_back({MatcherKind::kIcp, std::nullopt});
+  methods.push_back({MatcherKind::kIcp, Interpolation::kLinear});
+  return methods;
+}
+
+}  // namespace evaluation
+}  // namespace polarscan

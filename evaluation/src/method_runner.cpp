@@ -1,0 +1,206 @@
+// The one translation unit that instantiates PCL's ICP and NDT (each costs ~12 s / 1 GB to compile).
+#include <polarscan/evaluation/method_runner.h>
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+
+#include <pcl/filters/filter.h>
+#include <pcl/registration/icp.h>
+#include <pcl/registration/ndt_2d.h>
+#include <pcl/registration/transformation_estimation_2D.h>
+
+#if POLARSCAN_EVALUATION_HAS_PSM
+#include <polarscan/registration/polar_scan_matching.h>
+#endif
+
+namespace polarscan {
+namespace evaluation {
+
+namespace {
+
+using Point = pcl::PointXYZ;
+using Registration = pcl::Registration<Point, Point>;
+using Clock = std::chrono::steady_clock;
+
+double microsecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+}
+
+/** Reads pcl::Registration's protected iteration counter through a member pointer (legal for any
+  * Registration object, unlike a downcast). */
+struct IterationCounter : Registration {
+  static int of(const Registration& registration) { return registration.*(&IterationCounter::nr_iterations_); }
+};
+
+std::size_t finiteCount(const ScanCloud& cloud) {
+  std::size_t n = 0;
+  for (const auto& p : cloud.points)
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) ++n;
+  return n;
+}
+
+Registration::Ptr makeIcp(const IcpConfig& config, bool planar) {
+  auto icp = std::make_shared<pcl::IterativeClosestPoint<Point, Point>>();
+  icp->setMaxCorrespondenceDistance(config.max_correspondence_distance);
+  icp->setMaximumIterations(config.max_iterations);
+  icp->setTransformationEpsilon(config.transformation_epsilon);
+  icp->setEuclideanFitnessEpsilon(config.euclidean_fitness_epsilon);
+  if (planar)
+    icp->setTransformationEstimation(std::make_shared<pcl::registration::TransformationEstimation2D<Point, Point>>());
+  return icp;
+}
+
+Registration::Ptr makeNdt2d(const Ndt2dConfig& config) {
+  auto ndt = std::make_shared<pcl::NormalDistributionsTransform2D<Point, Point>>();
+  ndt->setGridCentre(Eigen::Vector2f::Zero());
+  ndt->setGridStep(Eigen::Vector2f::Constant(static_cast<float>(config.grid_step)));
+  ndt->setGridExtent(Eigen::Vector2f::Constant(static_cast<float>(config.grid_extent)));
+  ndt->setOptimizationStepSize(config.optimization_step);
+  ndt->setMaximumIterations(config.max_iterations);
+  ndt->setTransformationEpsilon(config.transformation_epsilon);
+  // NDT2D compares the cosine of the step's rotation with this value.
+  ndt->setTransformationRotationEpsilon(config.transformation_rotation_epsilon > 0.0
+                                            ? std::cos(config.transformation_rotation_epsilon)
+                                            : 0.0);
+  return ndt;
+}
+
+Registration::Ptr makeMatcher(const Method& method, const MatcherConfig& config) {
+  switch (method.matcher) {
+    case MatcherKind::kPsm:
+#if POLARSCAN_EVALUATION_HAS_PSM
+      return std::make_shared<PolarScanMatching<Point, Point>>();
+#else
+      throw MethodError("method '" + toString(method) + "': this build has no PolarScanMatching");
+#endif
+    case MatcherKind::kIcp: return makeIcp(config.icp, false);
+    case MatcherKind::kIcp2d: return makeIcp(config.icp, true);
+    case MatcherKind::kNdt2d: return makeNdt2d(config.ndt2d);
+  }
+  throw MethodError("unknown matcher");
+}
+
+}  // namespace
+
+struct MethodRunner::Impl {
+  Method method;
+  MatcherConfig config;
+  Registration::Ptr matcher;
+#if POLARSCAN_EVALUATION_HAS_RESTORATION
+  ScanRestoration<Point> restoration;
+#endif
+
+  /** Restores `in` into `out` (a copy when the method has no restoration). */
+  void restore(const ScanCloud& in, ScanCloud& out) {
+#if POLARSCAN_EVALUATION_HAS_RESTORATION
+    if (method.restore) {
+      restoration.setInputCloud(std::make_shared<ScanCloud>(in));
+      restoration.filter(out);
+      return;
+    }
+#endif
+    out = in;
+  }
+
+  /** The cloud the matcher sees: PSM takes the beam layout with NaN, ICP and NDT the finite points. */
+  ScanCloud::Ptr matcherInput(const ScanCloud& scan) const {
+    auto cloud = std::make_shared<ScanCloud>();
+    if (method.matcher == MatcherKind::kPsm) {
+      *cloud = scan;
+    } else {
+      pcl::Indices kept;
+      pcl::removeNaNFromPointCloud(scan, *cloud, kept);
+    }
+    return cloud;
+  }
+};
+
+MethodRunner::MethodRunner(const Method& method, const MatcherConfig& config)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->method = method;
+  impl_->config = config;
+  impl_->matcher = makeMatcher(method, config);
+#if POLARSCAN_EVALUATION_HAS_RESTORATION
+  if (method.restore) impl_->restoration.setInterpolation(*method.restore);
+#else
+  if (method.restore) throw MethodError("method '" + toString(method) + "': this build has no ScanRestoration");
+#endif
+}
+
+MethodRunner::~MethodRunner() = default;
+MethodRunner::MethodRunner(MethodRunner&&) noexcept = default;
+MethodRunner& MethodRunner::operator=(MethodRunner&&) noexcept = default;
+
+const Method& MethodRunner::getMethod() const { return impl_->method; }
+const MatcherConfig& MethodRunner::getConfig() const { return impl_->config; }
+
+MatchOutcome MethodRunner::match(const ScanCloud& reference, const ScanCloud& current,
+                                 const Eigen::Vector3d& guess) {
+  MatchOutcome outcome;
+  outcome.pose = guess;
+  if (!guess.allFinite()) {
+    outcome.reason = "the guess is not finite";
+    outcome.pose.setZero();
+    return outcome;
+  }
+  try {
+    ScanCloud restored_reference, restored_current;
+    const auto restore_start = Clock::now();
+    impl_->restore(reference, restored_reference);
+    impl_->restore(current, restored_current);
+    if (impl_->method.restore) outcome.restore_us = microsecondsSince(restore_start);
+
+    const std::size_t min_points = impl_->config.min_valid_points;
+    if (finiteCount(restored_reference) < min_points || finiteCount(restored_current) < min_points) {
+      outcome.reason = "fewer than " + std::to_string(min_points) + " finite points in a scan";
+      return outcome;
+    }
+
+    const auto match_start = Clock::now();
+    Registration& matcher = *impl_->matcher;
+    matcher.setInputTarget(impl_->matcherInput(restored_reference));
+    matcher.setInputSource(impl_->matcherInput(restored_current));
+    ScanCloud aligned;
+    matcher.align(aligned, poseToMatrix(guess));
+    outcome.match_us = microsecondsSince(match_start);
+    outcome.iterations = IterationCounter::of(matcher);
+
+    const Eigen::Matrix4f transform = matcher.getFinalTransformation();
+    if (!transform.allFinite()) {
+      outcome.reason = "the matcher returned a non-finite transform";
+      return outcome;
+    }
+    outcome.pose = matrixToPose(transform);
+    outcome.converged = matcher.hasConverged();
+#if POLARSCAN_EVALUATION_HAS_PSM
+    if (!outcome.converged && impl_->method.matcher == MatcherKind::kPsm)
+      outcome.reason = static_cast<const PolarScanMatching<Point, Point>&>(matcher).getFailureMessage();
+#endif
+    if (!outcome.converged && outcome.reason.empty()) outcome.reason = matcher.getClassName() + " did not converge";
+  } catch (const std::exception& e) {
+    outcome.converged = false;
+    outcome.pose = guess;
+    outcome.reason = e.what();
+  }
+  return outcome;
+}
+
+Eigen::Matrix4f poseToMatrix(const Eigen::Vector3d& pose) {
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  const float c = static_cast<float>(std::cos(pose.z())), s = static_cast<float>(std::sin(pose.z()));
+  m(0, 0) = c;
+  m(0, 1) = -s;
+  m(1, 0) = s;
+  m(1, 1) = c;
+  m(0, 3) = static_cast<float>(pose.x());
+  m(1, 3) = static_cast<float>(pose.y());
+  return m;
+}
+
+Eigen::Vector3d matrixToPose(const Eigen::Matrix4f& transform) {
+  return {transform(0, 3), transform(1, 3), std::atan2(transform(1, 0), transform(0, 0))};
+}
+
+}  // namespace evaluation
+}  // namespace polarscan
