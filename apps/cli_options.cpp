@@ -17,8 +17,8 @@ CommandLine::CommandLine(std::string command, std::string synopsis, std::string 
   named_.add_options()("help,h", "print this help and exit");
 }
 
-CommandLine& CommandLine::positional(const std::string& name, const std::string& help) {
-  positionals_.emplace_back(name, help);
+CommandLine& CommandLine::positional(const std::string& name, const std::string& help, bool required) {
+  positionals_.push_back({name, help, required});
   return *this;
 }
 
@@ -27,7 +27,8 @@ std::string CommandLine::help() const {
   os << "usage: polarscan " << command_ << " " << synopsis_ << "\n\n" << description_ << "\n";
   if (!positionals_.empty()) {
     os << "\narguments:\n";
-    for (const auto& p : positionals_) os << "  " << p.first << std::string(p.first.size() < 10 ? 10 - p.first.size() : 1, ' ') << p.second << "\n";
+    for (const auto& p : positionals_)
+      os << "  " << p.name << std::string(p.name.size() < 10 ? 10 - p.name.size() : 1, ' ') << p.help << "\n";
   }
   os << "\n" << named_;
   return os.str();
@@ -39,8 +40,8 @@ bool CommandLine::parse(const std::vector<std::string>& args) {
   po::options_description hidden;
   po::positional_options_description order;
   for (const auto& p : positionals_) {
-    hidden.add_options()(p.first.c_str(), po::value<std::string>());
-    order.add(p.first.c_str(), 1);
+    hidden.add_options()(p.name.c_str(), po::value<std::string>());
+    order.add(p.name.c_str(), 1);
   }
   all.add(hidden);
   const std::vector<std::string> rest(args.begin() + (args.empty() ? 0 : 1), args.end());
@@ -57,8 +58,8 @@ bool CommandLine::parse(const std::vector<std::string>& args) {
     throw UsageError(std::string(e.what()) + " (see polarscan " + command_ + " --help)");
   }
   for (const auto& p : positionals_) {
-    if (!values_.count(p.first))
-      throw UsageError("missing argument " + p.first + " (usage: polarscan " + command_ + " " + synopsis_ + ")");
+    if (p.required && !values_.count(p.name))
+      throw UsageError("missing argument " + p.name + " (usage: polarscan " + command_ + " " + synopsis_ + ")");
   }
   return true;
 }

@@ -30,8 +30,9 @@ class CommandLine {
   /** \brief Adds named options, e.g. options()("method", po::value<std::string>(), "..."). */
   boost::program_options::options_description_easy_init options() { return named_.add_options(); }
 
-  /** \brief Declares the next required positional argument NAME (shown in --help as NAME: help). */
-  CommandLine& positional(const std::string& name, const std::string& help);
+  /** \brief Declares the next positional argument NAME (shown in --help as NAME: help). Optional ones must
+    * come last; the command checks their presence with has(). */
+  CommandLine& positional(const std::string& name, const std::string& help, bool required = true);
 
   /** \brief Parses args (args[0] is the subcommand's name). Returns false when --help was given (the help
     * text is then printed on stdout). \throws UsageError on unknown options, missing or extra arguments,
@@ -52,7 +53,12 @@ class CommandLine {
   std::string synopsis_;
   std::string description_;
   boost::program_options::options_description named_;
-  std::vector<std::pair<std::string, std::string>> positionals_;
+  struct Positional {
+    std::string name;
+    std::string help;
+    bool required;
+  };
+  std::vector<Positional> positionals_;
   boost::program_options::variables_map values_;
 };
 

@@ -1,0 +1,199 @@
+// `polarscan convert`: CARMEN logs, ranges text and ROS bags to one scan PCD per scan; PCD to PCD (issues 2, 4).
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+
+#include <polarscan/io/carmen_log.h>
+#include <polarscan/io/scan_pcd.h>
+#if POLARSCAN_WITH_ROSBAG
+#include <polarscan/io/rosbag_scans.h>
+#endif
+
+#include "cli_options.h"
+#include "command_registry.h"
+#include "ranges_text.h"
+#include "scan_files.h"
+
+namespace po = boost::program_options;
+
+namespace polarscan {
+namespace apps {
+namespace {
+
+/** \brief Where scans go: DIR/<prefix>NNNNN.pcd plus the index DIR/scans.tsv. */
+class ScanDirectory {
+ public:
+  ScanDirectory(const std::string& dir, const std::string& prefix, bool binary, const std::string& index_header)
+      : dir_(dir), prefix_(prefix), binary_(binary) {
+    makeOutputDirectory(dir);
+    index_path_ = (std::filesystem::path(dir) / "scans.tsv").string();
+    index_.open(index_path_);
+    index_ << "file\t" << index_header << "\n";
+  }
+
+  /** \brief Writes the next scan and its index row (`columns`, tab-separated, after the file name). */
+  void add(const io::LaserScan& scan, const std::string& columns) {
+    const std::string path = numberedScanPath(dir_, prefix_, count_++);
+    saveLaserScan(path, scan, binary_);
+    index_ << std::filesystem::path(path).filename().string() << "\t" << columns << "\n";
+  }
+
+  /** \brief Flushes the index and prints a summary. \throws UsageError when the index cannot be written. */
+  void finish() {
+    index_.flush();
+    if (!index_) throw UsageError("cannot write '" + index_path_ + "'");
+    std::cout << "wrote " << count_ << " scans to " << dir_ << " (index " << index_path_ << ")\n";
+  }
+
+  std::size_t count() const { return count_; }
+
+ private:
+  std::string dir_;
+  std::string prefix_;
+  bool binary_;
+  std::string index_path_;
+  std::ofstream index_;
+  std::size_t count_ = 0;
+};
+
+std::string formatFields(std::initializer_list<double> values) {
+  std::string out;
+  for (const double v : values) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.6f", v);
+    out += (out.empty() ? "" : "\t") + std::string(buf);
+  }
+  return out;
+}
+
+void convertCarmen(const std::string& log, const CommandLine& cl, ScanDirectory& out, std::size_t limit) {
+  io::CarmenLogOptions options;
+  if (cl.has("max-range")) options.max_range = cl.get<float>("max-range");
+  io::CarmenLogReader reader(log, options);
+  const std::string odom_path = (std::filesystem::path(cl.get<std::string>("out")) / "odometry.tsv").string();
+  std::ofstream odometry;
+  io::CarmenRecord r;
+  while (out.count() < limit && reader.next(r)) {
+    if (r.hasScan()) {
+      out.add(r.scan, std::string(io::toString(r.type)) + "\t" + std::to_string(r.line) + "\t" +
+                          formatFields({r.timestamp, r.laser.x, r.laser.y, r.laser.theta, r.odom.x, r.odom.y, r.odom.theta}));
+      continue;
+    }
+    if (!odometry.is_open()) {
+      odometry.open(odom_path);
+      odometry << "line\ttimestamp\tx\ty\ttheta\n";
+    }
+    odometry << r.line << "\t" << formatFields({r.timestamp, r.odom.x, r.odom.y, r.odom.theta}) << "\n";
+  }
+  if (odometry.is_open()) {
+    odometry.flush();
+    if (!odometry) throw UsageError("cannot write '" + odom_path + "'");
+    std::cout << "wrote odometry to " << odom_path << "\n";
+  }
+}
+
+void convertRanges(const std::string& path, ScanDirectory& out, std::size_t limit) {
+  RangesTextReader reader(path);
+  io::LaserScan scan;
+  while (out.count() < limit && reader.next(scan)) out.add(scan, std::to_string(reader.lineNumber()));
+}
+
+void convertBag(const std::string& bag, const std::string& topic, ScanDirectory& out, std::size_t limit) {
+#if POLARSCAN_WITH_ROSBAG
+  requireInputFile(bag, "BAG");
+  io::RosbagScanReader reader(bag, topic);
+  io::LaserScan scan;
+  while (out.count() < limit && reader.next(scan)) out.add(scan, formatFields({scan.timestamp}));
+#else
+  (void)bag, (void)topic, (void)out, (void)limit;
+  throw UsageError("this build of polarscan cannot read ROS bags (rebuild with librosbag-storage-dev and "
+                   "libsensor-msgs-dev installed)");
+#endif
+}
+
+/** \brief The input format: --from, else the file name's extension. */
+std::string inputFormat(const CommandLine& cl, const std::string& input) {
+  const std::string from = cl.get<std::string>("from");
+  requireChoice(from, {"auto", "carmen", "ranges", "pcd", "bag"}, "--from");
+  if (cl.has("bag")) return "bag";
+  if (from != "auto") return from;
+  const std::string ext = std::filesystem::path(input).extension().string();
+  if (ext == ".pcd") return "pcd";
+  if (ext == ".bag") return "bag";
+  if (ext == ".txt" || ext == ".ranges") return "ranges";
+  return "carmen";
+}
+
+int runConvert(const std::vector<std::string>& args) {
+  CommandLine cl(
+      "convert", "INPUT --out OUT [options]   |   convert --bag BAG --topic T --out DIR",
+      "Converts scans to polarscan's PCD files (one point per beam, NaN for no return, the bearing grid in a\n"
+      "'# polarscan' header line). The input format comes from --from or INPUT's extension:\n"
+      "  carmen (.clf, .log, .gfs, .gz or anything else): a CARMEN log, plain or gzip; every FLASER,\n"
+      "      ROBOTLASER1 and LASER_READING message becomes OUT/scan_NNNNN.pcd; OUT/scans.tsv lists\n"
+      "      file, message, line, timestamp, laser_x/y/theta and odom_x/y/theta (m, rad); ODOM messages\n"
+      "      go to OUT/odometry.tsv (line, timestamp, x, y, theta).\n"
+      "  ranges (.txt, .ranges): ranges text, '#' comments and blank lines skipped; the first line is\n"
+      "      'angle_min angle_increment range_min range_max' [rad rad m m], then one scan per line:\n"
+      "      N ranges [m], the same N on every line; nan, inf or a range outside [range_min, range_max)\n"
+      "      is no return. Beam i lies at angle_min + i * angle_increment. Scans go to OUT/scan_NNNNN.pcd,\n"
+      "      OUT/scans.tsv lists file and line.\n"
+      "  pcd (.pcd): one scan PCD to another (OUT is a file): ASCII, or binary with --binary.\n"
+      "  bag (.bag, or --bag BAG): every sensor_msgs/LaserScan on --topic becomes OUT/scan_NNNNN.pcd;\n"
+      "      OUT/scans.tsv lists file and timestamp [s].");
+  cl.positional("INPUT", "the file to convert (omit with --bag)", false);
+  cl.options()
+      ("out", po::value<std::string>()->required(), "output directory (a file for pcd input); created if missing")
+      ("from", po::value<std::string>()->default_value("auto"), "input format: auto|carmen|ranges|pcd|bag")
+      ("bag", po::value<std::string>(), "ROS 1 bag to read (instead of INPUT)")
+      ("topic", po::value<std::string>(), "sensor_msgs/LaserScan topic of the bag, e.g. /scan")
+      ("binary", po::bool_switch(), "write binary PCD (default ASCII)")
+      ("prefix", po::value<std::string>()->default_value("scan_"), "file name prefix of the scans")
+      ("limit", po::value<std::size_t>(), "convert at most this many scans (default all)")
+      ("max-range", po::value<float>(), "CARMEN: readings at or beyond this [m] are no return (default none)");
+  if (!cl.parse(args)) return kExitOk;
+
+  if (cl.has("bag") && cl.has("INPUT")) throw UsageError("give either INPUT or --bag, not both");
+  if (!cl.has("bag") && !cl.has("INPUT")) throw UsageError("missing argument INPUT (or --bag BAG --topic T)");
+  const std::string input = cl.has("bag") ? cl.get<std::string>("bag") : cl.get<std::string>("INPUT");
+  const std::string format = inputFormat(cl, input);
+  const std::string out = cl.get<std::string>("out");
+  const bool binary = cl.get<bool>("binary");
+  const std::size_t limit = cl.has("limit") ? cl.get<std::size_t>("limit") : std::numeric_limits<std::size_t>::max();
+  if (format == "bag" && !cl.has("topic")) throw UsageError("--topic is required to read a bag");
+  if (format != "bag" && cl.has("topic")) throw UsageError("--topic only applies to bags");
+  if (cl.has("max-range") && format != "carmen") throw UsageError("--max-range only applies to CARMEN logs");
+
+  if (format == "pcd") {
+    const ScanFile scan = loadScanFile(input, "INPUT");
+    io::saveScanPCD(out, scan.cloud, scan.geometry, binary);
+    std::cout << "wrote " << out << " (" << scan.geometry.beam_count << " beams, " << (binary ? "binary" : "ascii")
+              << ")\n";
+    return kExitOk;
+  }
+  requireInputFile(input, format == "bag" ? "BAG" : "INPUT");
+  if (format == "carmen") {
+    ScanDirectory dir(out, cl.get<std::string>("prefix"), binary,
+                      "message\tline\ttimestamp\tlaser_x\tlaser_y\tlaser_theta\todom_x\todom_y\todom_theta");
+    convertCarmen(input, cl, dir, limit);
+    dir.finish();
+  } else if (format == "ranges") {
+    ScanDirectory dir(out, cl.get<std::string>("prefix"), binary, "line");
+    convertRanges(input, dir, limit);
+    dir.finish();
+  } else {
+    ScanDirectory dir(out, cl.get<std::string>("prefix"), binary, "timestamp");
+    convertBag(input, cl.get<std::string>("topic"), dir, limit);
+    dir.finish();
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+POLARSCAN_COMMAND(convert, "CARMEN logs, ranges text, ROS bags to scan PCDs; PCD to PCD", runConvert);
+
+}  // namespace apps
+}  // namespace polarscan

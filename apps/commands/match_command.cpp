@@ -1,0 +1,109 @@
+// `polarscan match`: the pose of one scan's sensor in another scan's frame, by PSM or a PCL matcher (issue 2).
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include <polarscan/evaluation/method.h>
+#include <polarscan/evaluation/method_runner.h>
+
+#include "cli_options.h"
+#include "command_registry.h"
+#include "json_writer.h"
+#include "scan_files.h"
+
+namespace po = boost::program_options;
+
+namespace polarscan {
+namespace apps {
+namespace {
+
+/** \brief --method and --restore combined into one evaluation::Method. \throws UsageError. */
+evaluation::Method matchMethod(const CommandLine& cl) {
+  evaluation::Method method;
+  try {
+    method = evaluation::parseMethod(cl.get<std::string>("method"));
+    if (cl.has("restore")) {
+      const evaluation::Method restored =
+          evaluation::parseMethod(evaluation::toString(method.matcher) + "+" + cl.get<std::string>("restore"));
+      if (method.restore && method.restore != restored.restore)
+        throw UsageError("--restore " + cl.get<std::string>("restore") + " contradicts --method " +
+                         cl.get<std::string>("method"));
+      method = restored;
+    }
+  } catch (const evaluation::MethodError& e) {
+    throw UsageError(std::string("--method/--restore: ") + e.what());
+  }
+  return method;
+}
+
+/** \brief The interpolation of a method with restoration ("linear" of "psm+linear"), else "". */
+std::string interpolationName(const evaluation::Method& method) {
+  const std::string name = evaluation::toString(method);
+  const auto plus = name.find('+');
+  return plus == std::string::npos ? "" : name.substr(plus + 1);
+}
+
+void printText(const evaluation::Method& method, const evaluation::MatchOutcome& r) {
+  char line[160];
+  std::printf("method      %s\n", evaluation::toString(method.matcher).c_str());
+  std::snprintf(line, sizeof line, "x           %.6f m\ny           %.6f m\ntheta       %.6f rad (%.3f deg)\n",
+                r.pose.x(), r.pose.y(), r.pose.z(), r.pose.z() * 180.0 / M_PI);
+  std::fputs(line, stdout);
+  std::printf("converged   %s\n", r.converged ? "yes" : "no");
+  if (!r.converged) std::printf("reason      %s\n", r.reason.c_str());
+  std::printf("iterations  %d\nmatch_us    %.1f\n", r.iterations, r.match_us);
+  if (method.restore) std::printf("restore     %s\nrestore_us  %.1f\n", interpolationName(method).c_str(), r.restore_us);
+}
+
+std::string jsonOutcome(const evaluation::Method& method, const evaluation::MatchOutcome& r) {
+  JsonObject json;
+  json.addString("method", evaluation::toString(method.matcher))
+      .addNumber("x", r.pose.x())
+      .addNumber("y", r.pose.y())
+      .addNumber("theta", r.pose.z())
+      .addBool("converged", r.converged)
+      .addInteger("iterations", r.iterations)
+      .addNumber("match_us", r.match_us);
+  if (!r.converged) json.addString("reason", r.reason);
+  if (method.restore) json.addString("restore", interpolationName(method)).addNumber("restore_us", r.restore_us);
+  return json.str();
+}
+
+int runMatch(const std::vector<std::string>& args) {
+  CommandLine cl("match", "REF CUR [--method psm|icp|icp2d|ndt2d] [--guess x,y,theta] [--restore INTERP] [--json]",
+                 "Matches scan CUR against scan REF and prints the pose of CUR's sensor in REF's frame (x, y in\n"
+                 "metres, theta in radians), whether the match converged, the iterations and the match time.\n"
+                 "Exit status: 0 converged, 1 not converged, 2 bad input or usage.");
+  cl.positional("REF", "reference scan (PCD, one point per beam, NaN for no return)")
+      .positional("CUR", "current scan (PCD)");
+  cl.options()
+      ("method", po::value<std::string>()->default_value("psm"),
+       "psm (Polar Scan Matching), icp (PCL ICP), icp2d (ICP with TransformationEstimation2D), ndt2d (PCL NDT 2D);\n"
+       "MATCHER+INTERP is accepted as well")
+      ("guess", po::value<std::string>()->default_value("0,0,0"), "initial pose x,y,theta [m,m,rad]")
+      ("restore", po::value<std::string>(),
+       "run scan restoration (Lee et al. 2013) on both scans first: linear|nearest|polynomial|cartesian")
+      ("json", po::bool_switch(), "print one JSON object: method x y theta converged iterations match_us\n"
+                                  "(+ reason on failure, + restore restore_us with --restore)");
+  if (!cl.parse(args)) return kExitOk;
+
+  const evaluation::Method method = matchMethod(cl);
+  const auto guess = parsePose(cl.get<std::string>("guess"), "--guess");
+  const ScanFile ref = loadScanFile(cl.get<std::string>("REF"), "REF");
+  const ScanFile cur = loadScanFile(cl.get<std::string>("CUR"), "CUR");
+
+  evaluation::MethodRunner runner(method);
+  const evaluation::MatchOutcome outcome = runner.match(ref.cloud, cur.cloud, Eigen::Vector3d(guess[0], guess[1], guess[2]));
+  if (cl.get<bool>("json"))
+    std::cout << jsonOutcome(method, outcome) << std::endl;
+  else
+    printText(method, outcome);
+  return outcome.converged ? kExitOk : kExitNotConverged;
+}
+
+}  // namespace
+
+POLARSCAN_COMMAND(match, "match two scans (PSM, ICP, ICP2D, NDT2D), optionally after restoration", runMatch);
+
+}  // namespace apps
+}  // namespace polarscan
