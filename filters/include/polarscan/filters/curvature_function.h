@@ -1,0 +1,37 @@
+#pragma once
+
+#include <vector>
+
+#include <polarscan/filters/segmentation.h>
+
+namespace polarscan {
+
+/** \brief Wraps an angle into (-pi, pi] [rad]. */
+double wrapAngle(double angle);
+
+/** \brief The curvature function of a scan (Section 3.2), per beam. */
+struct CurvatureFunction {
+  /** \brief Maximum length v_i of Eq. (10) [points]; 0 where undefined (no return, one-point segment). */
+  std::vector<int> maximum_length;
+  /** \brief Curvature value g_i of Eq. (11) [rad, (-pi, pi]]; NaN where undefined. */
+  std::vector<double> value;
+  /** \brief Gradient theta_i = g_{i+1} - g_i of Eq. (12), wrapped to (-pi, pi] [rad]; 0 at the last point
+    * of a segment and where undefined. */
+  std::vector<double> gradient;
+  /** \brief Path length from the first point of the point's segment [m]; the left side of Eq. (10). */
+  std::vector<double> arc_length;
+};
+
+/** \brief Computes v_i, g_i and theta_i inside each segment.
+  *
+  * v_i (Eq. 10) is the largest q for which every chain i..i+k, k <= q, stays "straight": its path
+  * length is below the chord length plus U. A breakpoint is a discontinuity, so the chain never leaves
+  * the segment of i; at the last point of a segment g = g of the point before (the paper's
+  * g_N = g_{N-1}). Eq. (11)'s sums telescope: g_i = atan2(y_{i+v} - y_i, x_{i+v} - x_i).
+  * Runs in O(N): the chain end i + v_i never decreases with i (triangle inequality).
+  * \param length_tolerance U [m]; > 0.
+  */
+void computeCurvatureFunction(const ScanPoints& points, const ScanSegmentation& segmentation,
+                              double length_tolerance, CurvatureFunction& out);
+
+}  // namespace polarscan

@@ -1,0 +1,60 @@
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+#include <polarscan/common/scan_cloud.h>
+#include <polarscan/filters/scan_restoration.h>
+
+namespace polarscan {
+
+template <typename PointT>
+void ScanRestoration<PointT>::applyFilter(PointCloud& output) {
+  const PointCloud& in = *input_;
+  ScanCloudOptions options;
+  ScanGeometry geometry = geometry_;
+  if (!has_geometry_) {
+    std::size_t returns = 0;
+    for (const PointT& p : in.points) returns += (std::isfinite(p.x) && std::isfinite(p.y)) ? 1 : 0;
+    if (returns < options.min_valid_points) {  // nothing to restore, and no grid to infer
+      output = in;
+      restorer_.passThrough("fewer than 3 returns and no scan geometry set: passed through unchanged");
+      return;
+    }
+    geometry = inferScanGeometry(in, options);
+  }
+  options.min_valid_points = 0;
+  scan_ = toPolarScan(in, geometry, options);
+  const ScanPoints& restored = restorer_.restore(scan_);
+
+  const std::size_t n = geometry.beam_count;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  output.header = in.header;
+  output.sensor_origin_ = in.sensor_origin_;
+  output.sensor_orientation_ = in.sensor_orientation_;
+  output.resize(n);
+  output.width = static_cast<std::uint32_t>(n);
+  output.height = 1;
+  output.is_dense = false;
+  PointT blank{};
+  blank.x = blank.y = blank.z = nan;
+  for (std::size_t i = 0; i < n; ++i) output[i] = blank;
+  // Each input return goes back to its beam (as toPolarScan placed it), keeping its other fields.
+  const double window_start = geometry.angle_min - 0.5 * geometry.angle_increment;
+  for (const PointT& p : in.points) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
+    double bearing = std::atan2(static_cast<double>(p.y), static_cast<double>(p.x));
+    bearing -= 2.0 * M_PI * std::floor((bearing - window_start) / (2.0 * M_PI));
+    const long beam = geometry.beamIndex(bearing);
+    if (beam >= 0) output[static_cast<std::size_t>(beam)] = p;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!isReturn(restored[i])) continue;
+    output[i].x = static_cast<float>(restored[i].x());
+    output[i].y = static_cast<float>(restored[i].y());
+  }
+}
+
+}  // namespace polarscan
+
+#define POLARSCAN_INSTANTIATE_ScanRestoration(T) template class polarscan::ScanRestoration<T>;

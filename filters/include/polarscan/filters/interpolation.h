@@ -1,0 +1,83 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <polarscan/filters/curvature_function.h>
+
+namespace polarscan {
+
+/** \brief How a restoration target is filled in (Section 3.4). */
+enum class Interpolation {
+  kLinear,      ///< linear in the curvature function, Eq. (15), chain of Eqs. (16)-(18)
+  kNearest,     ///< nearest neighbour in the curvature function (Section 3.4.2), same chain
+  kPolynomial,  ///< cubic in the curvature function through g_{is-2,is-1,ie+1,ie+2}, Eqs. (19)-(20)
+  kCartesian,   ///< linear in Cartesian coordinates, Eqs. (21)-(22)
+};
+
+/** \brief Parses "linear", "nearest", "polynomial", "cartesian"; throws std::invalid_argument naming
+  * the value and the accepted ones. */
+Interpolation parseInterpolation(const std::string& name);
+/** \brief "linear", "nearest", "polynomial" or "cartesian". */
+const char* toString(Interpolation interpolation);
+
+/** \brief Eq. (15): g^res_j on the line from (is-1, g_left) to (ie+1, g_right) [rad].
+  * The difference g_right - g_left is wrapped to (-pi, pi] (the shorter turn). */
+double linearCurvature(double g_left, double g_right, std::size_t j, std::size_t is, std::size_t ie);
+
+/** \brief Section 3.4.2: g_left on the left half of is..ie, g_right on the right half [rad]; the middle
+  * point of an odd run (equally near both) takes g_left. */
+double nearestCurvature(double g_left, double g_right, std::size_t j, std::size_t is, std::size_t ie);
+
+/** \brief Eq. (20): the cubic a3 t^3 + a2 t^2 + a1 t + a0 through four samples (t_k, g_k), solved by
+  * LU with partial pivoting (the Vandermonde matrix is never inverted). Returns (a3, a2, a1, a0).
+  * Callers pass t relative to is - 1 to keep the matrix well conditioned at 1081 beams. */
+Eigen::Vector4d fitCubic(const Eigen::Vector4d& t, const Eigen::Vector4d& g);
+
+/** \brief Eqs. (21)-(22): point j on the segment from `left` (beam is-1) to `right` (beam ie+1). */
+Eigen::Vector2d cartesianLinear(const Eigen::Vector2d& left, const Eigen::Vector2d& right, std::size_t j,
+                                std::size_t is, std::size_t ie);
+
+/** \brief Eqs. (16)-(18): rebuilds the l points of a target from restored curvature values.
+  *
+  * `directions` holds g^res_{is-1}, ..., g^res_{ie} (l + 1 values); point k is point k-1 moved by the
+  * step along g^res_{k-1}. The paper's step d / l_d makes the l-th point (beam ie) land where beam ie+1
+  * is on a straight wall, one step short of the gaps there are (l + 1 gaps between is-1 and ie+1); we use
+  * d / (l + 1), so a straight chain ends exactly on `right`. For curved g^res the chain's virtual end
+  * (one step past ie) still misses `right`; the chain is then mapped by the similarity (rotation and
+  * uniform scale about `left`) that sends its virtual end onto `right`, so the restored points join both
+  * neighbours. Returns the distance between the virtual end and `right` before that correction [m].
+  */
+double reconstructChain(const Eigen::Vector2d& left, const Eigen::Vector2d& right, const double* directions,
+                        std::size_t l, Eigen::Vector2d* out);
+
+/** \brief What restoreRun needs to know about the scan. */
+struct RunContext {
+  const ScanPoints& points;
+  const CurvatureFunction& curvature;
+  const ScanSegmentation& segmentation;
+  /** \brief Per beam: 1 for a restoration target. */
+  const std::vector<std::uint8_t>& is_target;
+};
+
+/** \brief Result of restoring one run of targets. */
+struct RunRestoration {
+  /** \brief The interpolation actually used: kPolynomial falls back to kLinear without two usable
+    * neighbours on each side (same segment as the anchor, returns, not targets); the curvature methods
+    * fall back to kCartesian when an anchor has no curvature value (a one-point segment). */
+  Interpolation used = Interpolation::kLinear;
+  /** \brief Distance of the chain's virtual end from point ie+1 before closing (see reconstructChain)
+    * [m]; 0 for kCartesian. */
+  double closure_error = 0.0;
+};
+
+/** \brief Restores beams is..ie from the anchors is-1 and ie+1, which must be returns and no targets.
+  * `out` receives ie - is + 1 points; `scratch` is reused to avoid allocations. */
+RunRestoration restoreRun(const RunContext& context, std::size_t is, std::size_t ie, Interpolation method,
+                          std::vector<double>& scratch, Eigen::Vector2d* out);
+
+}  // namespace polarscan

@@ -1,0 +1,55 @@
+#pragma once
+
+#include <vector>
+
+#include <polarscan/filters/curvature_function.h>
+
+namespace polarscan {
+
+/** \brief Why points were chosen as restoration target (Section 3.3). */
+enum class TargetReason {
+  kSegmentSize,        ///< a whole segment with c1 N <= l_i <= c2 N, Eq. (13)
+  kCurvatureGradient,  ///< the run between two points with |theta| >= p inside another segment, Eq. (14)
+};
+
+/** \brief "size" or "gradient". */
+const char* toString(TargetReason reason);
+
+/** \brief Beams first..last (inclusive) chosen as restoration target, and why. */
+struct RestorationTarget {
+  std::size_t first = 0;
+  std::size_t last = 0;
+  TargetReason reason = TargetReason::kSegmentSize;
+};
+
+/** \brief Parameters of the target search. */
+struct TargetParameters {
+  /** \brief c1 of Eq. (13) [fraction of N]; default 0.035 (Table A1); range [0, c2]. */
+  double c1 = 0.035;
+  /** \brief c2 of Eq. (13) [fraction of N]; default 0.062 (Table A1); range [c1, 1]. */
+  double c2 = 0.062;
+  /** \brief Gradient threshold p of Eq. (14) [rad]; default 30 deg; range (0, pi]. */
+  double gradient_threshold = 30.0 * M_PI / 180.0;
+
+  /** \brief Throws std::invalid_argument naming the first parameter out of range. */
+  void validate() const;
+};
+
+/** \brief The search of Table 3, with its flag logic corrected.
+  *
+  * A segment with c1 N <= l_i <= c2 N is a target (Eq. 13; N is the number of beams). Inside every
+  * other segment, the gradient peaks |theta_j| >= p (Eq. 14) open and close runs alternately; a flag
+  * starts FALSE in each segment. Table 3 as printed tests "X = TRUE" on line 7, so with X initialised
+  * FALSE no run would ever open; we open on FALSE and close on TRUE. Since theta_j = g_{j+1} - g_j is the
+  * turn between points j and j+1, a run opened at peak a and closed at peak b marks a+1..b (point a is
+  * still on the static surface, b+1 is back on it; Table 3's a..b would also remove the anchor a).
+  * Consecutive peak indices form one turn (a run is opened after the last and closed at the first index
+  * of such a cluster). A run still open at the end of a segment is dropped (no anchor to restore it from),
+  * and a flag never carries over into the next segment (Table 3 initialises it once, before all segments).
+  * Targets are returned in bearing order and never overlap.
+  */
+void findRestorationTargets(const ScanSegmentation& segmentation, const CurvatureFunction& curvature,
+                            std::size_t beam_count, const TargetParameters& parameters,
+                            std::vector<RestorationTarget>& targets);
+
+}  // namespace polarscan

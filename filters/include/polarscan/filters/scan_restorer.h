@@ -1,0 +1,72 @@
+#pragma once
+
+#include <polarscan/filters/restoration_diagnostics.h>
+
+namespace polarscan {
+
+/** \brief All parameters of the scan restoration (Section 3), with the paper's defaults. */
+struct RestorationParameters {
+  /** \brief Section 3.1. */
+  SegmentationParameters segmentation;
+  /** \brief Threshold U of Eq. (10) [m]: how much longer than its chord a chain of points may be and
+    * still count as straight; default 0.02 (twice the range noise sigma; the paper gives no value);
+    * range > 0. Larger values smooth g over noise but round corners. */
+  double length_tolerance = 0.02;
+  /** \brief Section 3.3. */
+  TargetParameters targets;
+  /** \brief Section 3.4; default kLinear (the method of the paper's Figure 14). */
+  Interpolation interpolation = Interpolation::kLinear;
+  /** \brief Re-express restored points on the scan's own bearings; default true (see ScanRestorer). */
+  bool resample_to_bearing_grid = true;
+
+  /** \brief Throws std::invalid_argument naming the first parameter out of range. */
+  void validate(double angle_increment) const;
+};
+
+/** \brief The scan restoration of Lee, Lee & Lee (2013) on one polar scan: segmentation, curvature
+  * function, restoration targets, interpolation. Non-template core of ScanRestoration; it keeps its
+  * buffers between calls, so restoring scans of a constant size allocates nothing after the first.
+  *
+  * Restored points lie on the restored surface but not on the original bearings. With
+  * resample_to_bearing_grid each restored beam instead takes the nearest crossing of its bearing with
+  * the restored polyline (anchor is-1, restored points, anchor ie+1), falling back to the chord between
+  * the anchors; a beam that crosses neither keeps its original point. PSM needs this: it reads both
+  * scans as ranges on a regular bearing grid (one range per bearing), so an off-grid point would be
+  * rejected by toPolarScan or snapped to a wrong bearing.
+  */
+class ScanRestorer {
+ public:
+  explicit ScanRestorer(const RestorationParameters& parameters = RestorationParameters());
+
+  /** \brief Sets the parameters (validated at the next restore()). */
+  void setParameters(const RestorationParameters& parameters) { parameters_ = parameters; }
+  const RestorationParameters& getParameters() const { return parameters_; }
+  /** \brief Mutable parameters (validated at the next restore()). */
+  RestorationParameters& parameters() { return parameters_; }
+
+  /** \brief Restores `scan`; returns one point per beam [m, sensor frame], NaN for no return. Beams
+    * without return stay without return; scans with fewer than 3 returns are passed through.
+    * \throws std::invalid_argument for parameters out of range, ScanModelError for a malformed scan. */
+  const ScanPoints& restore(const PolarScan& scan);
+
+  /** \brief Records that a scan was passed through without restore(): empty diagnostics with `note`. */
+  void passThrough(const std::string& note);
+
+  /** \brief Diagnostics of the last restore() or passThrough(). */
+  const RestorationDiagnostics& getDiagnostics() const { return diagnostics_; }
+
+ private:
+  void markTargets(std::size_t beam_count);
+  void restoreRuns();
+  void resampleRun(const RestorationRun& run, const PolarScan& scan);
+
+  RestorationParameters parameters_;
+  RestorationDiagnostics diagnostics_;
+  ScanPoints points_;
+  ScanPoints output_;
+  ScanPoints polyline_;
+  std::vector<std::uint8_t> is_target_;
+  std::vector<double> scratch_;
+};
+
+}  // namespace polarscan

@@ -1,0 +1,45 @@
+#include <polarscan/filters/curvature_function.h>
+
+#include <limits>
+#include <stdexcept>
+
+namespace polarscan {
+
+double wrapAngle(double angle) {
+  double a = std::remainder(angle, 2.0 * M_PI);  // [-pi, pi]
+  if (a <= -M_PI) a += 2.0 * M_PI;
+  return a;
+}
+
+void computeCurvatureFunction(const ScanPoints& points, const ScanSegmentation& segmentation,
+                              double length_tolerance, CurvatureFunction& out) {
+  if (!(length_tolerance > 0.0) || !std::isfinite(length_tolerance))
+    throw std::invalid_argument("curvature length tolerance U = " + std::to_string(length_tolerance) +
+                                " m must be > 0");
+  const std::size_t n = points.size();
+  out.maximum_length.assign(n, 0);
+  out.value.assign(n, std::numeric_limits<double>::quiet_NaN());
+  out.gradient.assign(n, 0.0);
+  out.arc_length.assign(n, 0.0);
+  for (const Segment& s : segmentation.segments) {
+    for (std::size_t i = s.first + 1; i <= s.last; ++i)
+      out.arc_length[i] = out.arc_length[i - 1] + (points[i] - points[i - 1]).norm();
+    if (s.first == s.last) continue;  // one point: no direction
+    // Eq. (10): extend the chain end e while the path i..e stays shorter than its chord plus U.
+    std::size_t end = s.first + 1;
+    for (std::size_t i = s.first; i < s.last; ++i) {
+      if (end < i + 1) end = i + 1;
+      while (end < s.last &&
+             out.arc_length[end + 1] - out.arc_length[i] < (points[end + 1] - points[i]).norm() + length_tolerance)
+        ++end;
+      out.maximum_length[i] = static_cast<int>(end - i);
+      const Eigen::Vector2d chord = points[end] - points[i];  // Eq. (11), its sums telescoped
+      out.value[i] = std::atan2(chord.y(), chord.x());
+    }
+    out.maximum_length[s.last] = out.maximum_length[s.last - 1];
+    out.value[s.last] = out.value[s.last - 1];  // g_N = g_{N-1}
+    for (std::size_t i = s.first; i < s.last; ++i) out.gradient[i] = wrapAngle(out.value[i + 1] - out.value[i]);  // Eq. (12)
+  }
+}
+
+}  // namespace polarscan

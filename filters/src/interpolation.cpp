@@ -1,0 +1,132 @@
+#include <polarscan/filters/interpolation.h>
+
+#include <Eigen/LU>
+#include <stdexcept>
+
+namespace polarscan {
+
+Interpolation parseInterpolation(const std::string& name) {
+  if (name == "linear") return Interpolation::kLinear;
+  if (name == "nearest") return Interpolation::kNearest;
+  if (name == "polynomial") return Interpolation::kPolynomial;
+  if (name == "cartesian") return Interpolation::kCartesian;
+  throw std::invalid_argument("unknown interpolation '" + name +
+                              "' (expected linear, nearest, polynomial or cartesian)");
+}
+
+const char* toString(Interpolation interpolation) {
+  switch (interpolation) {
+    case Interpolation::kLinear: return "linear";
+    case Interpolation::kNearest: return "nearest";
+    case Interpolation::kPolynomial: return "polynomial";
+    case Interpolation::kCartesian: return "cartesian";
+  }
+  return "unknown";
+}
+
+namespace {
+
+/** Position of j between is-1 (0) and ie+1 (1), the factor of Eqs. (15), (21), (22). */
+double fraction(std::size_t j, std::size_t is, std::size_t ie) {
+  return static_cast<double>(j + 1 - is) / static_cast<double>(ie + 2 - is);
+}
+
+}  // namespace
+
+double linearCurvature(double g_left, double g_right, std::size_t j, std::size_t is, std::size_t ie) {
+  return wrapAngle(g_left + wrapAngle(g_right - g_left) * fraction(j, is, ie));
+}
+
+double nearestCurvature(double g_left, double g_right, std::size_t j, std::size_t is, std::size_t ie) {
+  return j + 1 - is <= ie + 1 - j ? g_left : g_right;
+}
+
+Eigen::Vector4d fitCubic(const Eigen::Vector4d& t, const Eigen::Vector4d& g) {
+  Eigen::Matrix4d vandermonde;  // Eq. (20)
+  for (int k = 0; k < 4; ++k) vandermonde.row(k) << t[k] * t[k] * t[k], t[k] * t[k], t[k], 1.0;
+  return vandermonde.partialPivLu().solve(g);
+}
+
+Eigen::Vector2d cartesianLinear(const Eigen::Vector2d& left, const Eigen::Vector2d& right, std::size_t j,
+                                std::size_t is, std::size_t ie) {
+  return left + (right - left) * fraction(j, is, ie);  // Eqs. (21)-(22)
+}
+
+double reconstructChain(const Eigen::Vector2d& left, const Eigen::Vector2d& right, const double* directions,
+                        std::size_t l, Eigen::Vector2d* out) {
+  const double step = (right - left).norm() / static_cast<double>(l + 1);  // Eq. (16) over l + 1 gaps
+  Eigen::Vector2d p = left;
+  for (std::size_t k = 0; k < l; ++k) {  // Eqs. (17)-(18)
+    p += step * Eigen::Vector2d(std::cos(directions[k]), std::sin(directions[k]));
+    out[k] = p;
+  }
+  const Eigen::Vector2d end = p + step * Eigen::Vector2d(std::cos(directions[l]), std::sin(directions[l]));
+  const double closure_error = (end - right).norm();
+  const Eigen::Vector2d reached = end - left;
+  const double reached_sq = reached.squaredNorm();
+  if (!(reached_sq > 1e-18)) return closure_error;  // the chain came back to its start: no similarity
+  // Similarity about `left` as complex multiplication by (right - left) / (end - left).
+  const Eigen::Vector2d target = right - left;
+  const double c = (target.x() * reached.x() + target.y() * reached.y()) / reached_sq;
+  const double s = (target.y() * reached.x() - target.x() * reached.y()) / reached_sq;
+  for (std::size_t k = 0; k < l; ++k) {
+    const Eigen::Vector2d q = out[k] - left;
+    out[k] = left + Eigen::Vector2d(c * q.x() - s * q.y(), s * q.x() + c * q.y());
+  }
+  return closure_error;
+}
+
+namespace {
+
+/** True when beam k can serve as an outer polynomial sample beside anchor `anchor`. */
+bool usableNeighbour(const RunContext& c, long k, std::size_t anchor) {
+  if (k < 0 || static_cast<std::size_t>(k) >= c.points.size()) return false;
+  const auto i = static_cast<std::size_t>(k);
+  return !c.is_target[i] && c.segmentation.segment_index[i] >= 0 &&
+         c.segmentation.segment_index[i] == c.segmentation.segment_index[anchor] && std::isfinite(c.curvature.value[i]);
+}
+
+}  // namespace
+
+RunRestoration restoreRun(const RunContext& c, std::size_t is, std::size_t ie, Interpolation method,
+                          std::vector<double>& scratch, Eigen::Vector2d* out) {
+  const std::size_t left = is - 1;
+  const std::size_t right = ie + 1;
+  const std::size_t l = ie - is + 1;
+  const double g_left = c.curvature.value[left];
+  const double g_right = c.curvature.value[right];
+  RunRestoration result;
+  result.used = method;
+  if (method != Interpolation::kCartesian && !(std::isfinite(g_left) && std::isfinite(g_right)))
+    result.used = Interpolation::kCartesian;
+  if (result.used == Interpolation::kPolynomial &&
+      !(usableNeighbour(c, static_cast<long>(is) - 2, left) && usableNeighbour(c, static_cast<long>(ie) + 2, right)))
+    result.used = Interpolation::kLinear;
+
+  if (result.used == Interpolation::kCartesian) {
+    for (std::size_t j = is; j <= ie; ++j) out[j - is] = cartesianLinear(c.points[left], c.points[right], j, is, ie);
+    return result;
+  }
+  scratch.resize(l + 1);  // g^res_{is-1} .. g^res_{ie}
+  scratch[0] = g_left;
+  if (result.used == Interpolation::kPolynomial) {
+    // Angles unwrapped around g_{is-1}; indices relative to is - 1 (t = -1, 0, l + 1, l + 2).
+    const double d = static_cast<double>(l);
+    const Eigen::Vector4d t(-1.0, 0.0, d + 1.0, d + 2.0);
+    const Eigen::Vector4d g(wrapAngle(c.curvature.value[is - 2] - g_left), 0.0, wrapAngle(g_right - g_left),
+                            wrapAngle(c.curvature.value[ie + 2] - g_left));
+    const Eigen::Vector4d a = fitCubic(t, g);  // Eq. (19) with n = 3
+    for (std::size_t k = 1; k <= l; ++k) {
+      const double x = static_cast<double>(k);
+      scratch[k] = g_left + ((a[0] * x + a[1]) * x + a[2]) * x + a[3];
+    }
+  } else {
+    for (std::size_t j = is; j <= ie; ++j)
+      scratch[j + 1 - is] = result.used == Interpolation::kLinear ? linearCurvature(g_left, g_right, j, is, ie)
+                                                                  : nearestCurvature(g_left, g_right, j, is, ie);
+  }
+  result.closure_error = reconstructChain(c.points[left], c.points[right], scratch.data(), l, out);
+  return result;
+}
+
+}  // namespace polarscan

@@ -1,0 +1,96 @@
+#include <polarscan/filters/scan_restorer.h>
+
+#include <stdexcept>
+
+#include <polarscan/filters/bearing_resampling.h>
+
+namespace polarscan {
+
+void RestorationParameters::validate(double angle_increment) const {
+  segmentation.validate(angle_increment);
+  if (!(length_tolerance > 0.0) || !std::isfinite(length_tolerance))
+    throw std::invalid_argument("restoration length tolerance U = " + std::to_string(length_tolerance) +
+                                " m must be > 0");
+  targets.validate();
+}
+
+ScanRestorer::ScanRestorer(const RestorationParameters& parameters) : parameters_(parameters) {}
+
+const ScanPoints& ScanRestorer::restore(const PolarScan& scan) {
+  scan.geometry.validate();
+  if (scan.ranges.size() != scan.geometry.beam_count)
+    throw ScanModelError("PolarScan has " + std::to_string(scan.ranges.size()) + " ranges for " +
+                         std::to_string(scan.geometry.beam_count) + " beams");
+  parameters_.validate(scan.geometry.angle_increment);
+  diagnostics_.clear();
+  const std::size_t n = scan.geometry.beam_count;
+  toScanPoints(scan, points_);
+  output_ = points_;
+  diagnostics_.restored.assign(n, 0);
+  if (scan.validCount() < 3) {
+    diagnostics_.note = "fewer than 3 returns: passed through unchanged";
+    return output_;
+  }
+  segmentScan(scan, points_, parameters_.segmentation, diagnostics_.segmentation);
+  computeCurvatureFunction(points_, diagnostics_.segmentation, parameters_.length_tolerance, diagnostics_.curvature);
+  findRestorationTargets(diagnostics_.segmentation, diagnostics_.curvature, n, parameters_.targets,
+                         diagnostics_.targets);
+  markTargets(n);
+  restoreRuns();
+  if (parameters_.resample_to_bearing_grid)
+    for (const RestorationRun& run : diagnostics_.runs)
+      if (run.outcome == RunOutcome::kRestored) resampleRun(run, scan);
+  return output_;
+}
+
+void ScanRestorer::passThrough(const std::string& note) {
+  diagnostics_.clear();
+  diagnostics_.note = note;
+}
+
+void ScanRestorer::markTargets(std::size_t beam_count) {
+  is_target_.assign(beam_count, 0);
+  for (const RestorationTarget& t : diagnostics_.targets)
+    for (std::size_t i = t.first; i <= t.last; ++i) is_target_[i] = 1;
+  // Maximal runs of consecutive target beams: adjacent targets are restored together.
+  for (std::size_t i = 0; i < beam_count; ++i) {
+    if (!is_target_[i]) continue;
+    RestorationRun run;
+    run.first = i;
+    while (i + 1 < beam_count && is_target_[i + 1]) ++i;
+    run.last = i;
+    if (run.first == 0 || !isReturn(points_[run.first - 1]))
+      run.outcome = RunOutcome::kNoLeftNeighbour;
+    else if (run.last + 1 == beam_count || !isReturn(points_[run.last + 1]))
+      run.outcome = RunOutcome::kNoRightNeighbour;
+    diagnostics_.runs.push_back(run);
+  }
+}
+
+void ScanRestorer::restoreRuns() {
+  const RunContext context{points_, diagnostics_.curvature, diagnostics_.segmentation, is_target_};
+  for (RestorationRun& run : diagnostics_.runs) {
+    if (run.outcome != RunOutcome::kRestored) continue;
+    run.restoration =
+        restoreRun(context, run.first, run.last, parameters_.interpolation, scratch_, output_.data() + run.first);
+    for (std::size_t i = run.first; i <= run.last; ++i) diagnostics_.restored[i] = 1;
+  }
+}
+
+void ScanRestorer::resampleRun(const RestorationRun& run, const PolarScan& scan) {
+  polyline_.assign(output_.begin() + static_cast<long>(run.first) - 1, output_.begin() + static_cast<long>(run.last) + 2);
+  const Eigen::Vector2d chord[2] = {polyline_.front(), polyline_.back()};
+  for (std::size_t i = run.first; i <= run.last; ++i) {
+    const double bearing = scan.geometry.bearing(i);
+    double range = 0.0;
+    if (intersectRayWithPolyline(bearing, polyline_.data(), polyline_.size(), range) ||
+        intersectRayWithPolyline(bearing, chord, 2, range)) {
+      output_[i] = range * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+    } else {  // the restored surface does not cross this bearing: keep the measurement
+      output_[i] = points_[i];
+      diagnostics_.restored[i] = 0;
+    }
+  }
+}
+
+}  // namespace polarscan
