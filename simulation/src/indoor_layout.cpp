@@ -124,8 +124,10 @@ IndoorLayout office(bool moving_door, std::mt19937& rng) {
     ++i;
   }
   layout.free_space = {{0.0, 0.0, w, d}, {x_min, d, x_max, d + hall_width}};
+  layout.robot_space = {layout.free_space.front()};
   layout.look_targets = {opening};
   layout.look_spread = 35.0 * kDeg;
+  layout.look_min_distance = 1.0;
   layout.look_max_distance = 6.0;
   layout.must_see = {opening};
   return layout;
@@ -152,6 +154,8 @@ IndoorLayout hall(std::mt19937& rng) {
     }
   }
   layout.free_space = {{0.0, 0.0, w, d}};
+  layout.look_targets = {{0.5 * w, 0.5 * d}};
+  layout.look_spread = 60.0 * kDeg;
   return layout;
 }
 
@@ -173,6 +177,7 @@ IndoorLayout junction(std::mt19937& rng) {
   layout.free_space = {{0.0, 0.0, main_length, main_width}, {bx, main_width, bx + branch_width, top}};
   layout.look_targets = {{bx + 0.5 * branch_width, 0.5 * main_width}};
   layout.look_spread = 35.0 * kDeg;
+  layout.look_min_distance = 1.5;
   layout.look_max_distance = 6.0;
   layout.walk_axes = {0.0, 0.5 * M_PI};
   return layout;

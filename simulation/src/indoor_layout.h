@@ -24,8 +24,10 @@ struct IndoorLayout {
   DynamicScene scene;                        ///< walls, pillars and doors; no walkers yet
   std::vector<Rect> free_space;              ///< union of walkable rectangles
   std::vector<Rect> solids;                  ///< furniture and square pillars: never free
+  std::vector<Rect> robot_space;             ///< part of free_space the robot starts in (empty: all of it)
   std::vector<Eigen::Vector2d> look_targets; ///< the robot faces one of them (none: any heading)
   double look_spread = 0.0;                  ///< heading deviation from the target [rad]
+  double look_min_distance = 0.0;                                     ///< robot-to-target distance [m]
   double look_max_distance = std::numeric_limits<double>::infinity();  ///< robot-to-target distance [m]
   std::vector<Eigen::Vector2d> must_see;     ///< points in the field of view at both scans (a door)
   std::vector<double> walk_axes;             ///< walkers walk along one of them (none: any direction) [rad]

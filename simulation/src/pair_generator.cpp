@@ -21,6 +21,8 @@ constexpr double kWalkerClearance = 0.25; // half a stride plus a leg plus a mar
 constexpr double kWalkerSpacing = 0.7;    // closest two walkers' centres get [m]
 constexpr double kLegRadius = 0.065;      // leg diameter 0.13 m [m]
 constexpr double kFovMargin = 5.0 * kDeg; // keep walkers and doors this far inside the field of view [rad]
+constexpr int kMinBeamsOnWalker = 2;    // beams that must hit every walker in both scans
+constexpr int kMinBeamsOnDoor = 5;      // beams a moving door must change in both scans
 constexpr int kPlacementTries = 300;
 constexpr int kSceneTries = 100;
 
@@ -58,12 +60,13 @@ class FreeSpace {
     return best;
   }
 
-  Eigen::Vector2d sample(std::mt19937& rng) const {
+  /** A uniform point of the union of `rects` (overlaps count twice). */
+  static Eigen::Vector2d sample(const std::vector<Rect>& rects, std::mt19937& rng) {
     double total = 0.0;
-    for (const Rect& r : layout_.free_space) total += r.area();
+    for (const Rect& r : rects) total += r.area();
     double pick = uniformReal(rng, 0.0, total);
-    const Rect* chosen = &layout_.free_space.back();
-    for (const Rect& r : layout_.free_space) {
+    const Rect* chosen = &rects.back();
+    for (const Rect& r : rects) {
       if (pick < r.area()) { chosen = &r; break; }
       pick -= r.area();
     }
@@ -97,13 +100,14 @@ bool placeRobot(const IndoorLayout& layout, const FreeSpace& free, const PairGen
   const Scene reference_scene = layout.scene.at(ScanTime::kReference);
   const Scene current_scene = layout.scene.at(ScanTime::kCurrent);
   for (int t = 0; t < kPlacementTries; ++t) {
-    const Eigen::Vector2d p = free.sample(rng);
+    const Eigen::Vector2d p = FreeSpace::sample(layout.robot_space.empty() ? layout.free_space : layout.robot_space, rng);
     if (free.clearance(p) < kRobotClearance) continue;
     Pose2 reference{p.x(), p.y(), uniformReal(rng, -M_PI, M_PI)};
     if (!layout.look_targets.empty()) {
       const Eigen::Vector2d& target =
           layout.look_targets[uniformInt(rng, 0, static_cast<int>(layout.look_targets.size()) - 1)];
-      if ((target - p).norm() > layout.look_max_distance) continue;
+      const double distance = (target - p).norm();
+      if (distance < layout.look_min_distance || distance > layout.look_max_distance) continue;
       reference.theta = wrapAngle(std::atan2(target.y() - p.y(), target.x() - p.x()) +
                                   uniformReal(rng, -layout.look_spread, layout.look_spread));
     }
@@ -178,6 +182,63 @@ bool placeWalker(const IndoorLayout& layout, const FreeSpace& free, const PairGe
   return false;
 }
 
+/** Beams of a noise-free scan from `pose` whose return lies on one of `legs`. */
+int beamsOn(const Scene& scene, const Pose2& pose, const ScanGeometry& geometry, const std::array<Disc, 2>& legs) {
+  const Eigen::Vector2d origin(pose.x, pose.y);
+  int hits = 0;
+  for (std::size_t i = 0; i < geometry.beam_count; ++i) {
+    const double bearing = pose.theta + geometry.bearing(i);
+    const double r = castRay(scene, origin, bearing);
+    if (!std::isfinite(r)) continue;
+    const Eigen::Vector2d hit = origin + r * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+    for (const Disc& leg : legs) hits += (hit - leg.center).norm() <= leg.radius + 1e-6 ? 1 : 0;
+  }
+  return hits;
+}
+
+/** True when every walker occludes the walls in both scans (Lee et al. 2013, Appendix A scenario). */
+bool walkersAreSeen(const DynamicScene& scene, const RobotPoses& robot, const ScanGeometry& geometry) {
+  const Scene reference = scene.at(ScanTime::kReference), current = scene.at(ScanTime::kCurrent);
+  for (const Walker& w : scene.walkers) {
+    if (beamsOn(reference, robot.reference, geometry, w.legs_reference) < kMinBeamsOnWalker ||
+        beamsOn(current, robot.current, geometry, w.legs_current) < kMinBeamsOnWalker)
+      return false;
+  }
+  return true;
+}
+
+/** Beams of a noise-free scan at `time` whose return changes by more than 0.1 m were door `door` at its
+  * angle of the other scan. */
+int beamsChangedByDoor(const DynamicScene& scene, std::size_t door, ScanTime time, const Pose2& pose,
+                       const RangeSensor& sensor) {
+  DynamicScene swapped = scene;
+  std::swap(swapped.doors[door].angle_reference, swapped.doors[door].angle_current);
+  const Scene actual = scene.at(time), other = swapped.at(time);
+  const Eigen::Vector2d origin(pose.x, pose.y);
+  const auto seen = [&](const Scene& s, double bearing) {
+    const double r = castRay(s, origin, bearing);
+    return r <= sensor.range_max ? r : std::numeric_limits<double>::infinity();
+  };
+  int changed = 0;
+  for (std::size_t i = 0; i < sensor.geometry.beam_count; ++i) {
+    const double bearing = pose.theta + sensor.geometry.bearing(i);
+    const double a = seen(actual, bearing), b = seen(other, bearing);
+    changed += (std::isinf(a) != std::isinf(b) || std::abs(a - b) > 0.1) ? 1 : 0;
+  }
+  return changed;
+}
+
+/** True when every moving door changes both scans visibly. */
+bool doorsAreSeen(const DynamicScene& scene, const RobotPoses& robot, const RangeSensor& sensor) {
+  for (std::size_t d = 0; d < scene.doors.size(); ++d) {
+    if (scene.doors[d].moves() &&
+        (beamsChangedByDoor(scene, d, ScanTime::kReference, robot.reference, sensor) < kMinBeamsOnDoor ||
+         beamsChangedByDoor(scene, d, ScanTime::kCurrent, robot.current, sensor) < kMinBeamsOnDoor))
+      return false;
+  }
+  return true;
+}
+
 void checkRange(bool ok, const char* what) {
   if (!ok) throw std::invalid_argument(std::string("PairGeneratorConfig: ") + what);
 }
@@ -225,7 +286,9 @@ ScanPair PairGenerator::generate(std::size_t index) const {
       placed = placeWalker(layout, free, config_, robot, layout.scene.walkers, rng, walker);
       if (placed) layout.scene.walkers.push_back(walker);
     }
-    if (!placed) continue;
+    if (!placed || !walkersAreSeen(layout.scene, robot, config_.sensor.geometry) ||
+        !doorsAreSeen(layout.scene, robot, config_.sensor))
+      continue;
     pair.scene = std::move(layout.scene);
     pair.reference_pose = robot.reference;
     pair.current_pose = robot.current;
