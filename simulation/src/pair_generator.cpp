@@ -256,8 +256,8 @@ void PairGeneratorConfig::validate() const {
   checkRange(people_min >= 0 && people_min <= people_max && people_max <= 20, "need 0 <= people_min <= people_max <= 20");
   checkRange(crowd_min >= 0 && crowd_min <= crowd_max && crowd_max <= 20, "need 0 <= crowd_min <= crowd_max <= 20");
   checkRange(step_min >= 0.0 && step_min <= step_max && step_max <= 3.0, "need 0 <= step_min <= step_max <= 3 m");
-  checkRange(people_range_min >= 0.3 && people_range_min < people_range_max,
-             "need 0.3 <= people_range_min < people_range_max [m]");
+  checkRange(people_range_min >= 0.3 && people_range_min < people_range_max && people_range_max <= sensor.range_max,
+             "need 0.3 <= people_range_min < people_range_max <= sensor.range_max [m]");
 }
 
 PairGenerator::PairGenerator(const PairGeneratorConfig& config) : config_(config) { config_.validate(); }

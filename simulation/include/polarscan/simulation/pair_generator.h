@@ -37,8 +37,8 @@ struct PairGeneratorConfig {
   /** \brief Distance a walker moves between the scans [m]; 0 <= step_min <= step_max <= 3. Default 0.3-1. */
   double step_min = 0.3;
   double step_max = 1.0;
-  /** \brief Distance of every walker from the sensor at both scans [m]; 0.3 <= min < max. Default 0.5-3.5
-    * (Lee et al. 2013, Appendix A: d between M/2 + R/2 + e and D - R/2 with e = 0.5 m, D = 3.5 m). */
+  /** \brief Distance of every walker from the sensor at both scans [m]; 0.3 <= min < max <= sensor.range_max.
+    * Default 0.5-3.5 (Lee et al. 2013, Appendix A: d between M/2 + R/2 + e and D - R/2, e = 0.5 m, D = 3.5 m). */
   double people_range_min = 0.5;
   double people_range_max = 3.5;
 
