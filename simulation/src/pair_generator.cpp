@@ -1,8 +1,10 @@
 #include <polarscan/simulation/pair_generator.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -267,7 +269,9 @@ ScanPair PairGenerator::generate(std::size_t index) const {
   ScanPair pair;
   pair.family = config_.families[index % config_.families.size()];
   const bool dynamic = pair.family != SceneFamily::kStatic;
-  pair.layout = dynamic ? pair.family : static_cast<SceneFamily>(uniformInt(rng, 0, 3));
+  constexpr SceneFamily kGeometries[] = {SceneFamily::kCorridor, SceneFamily::kOffice, SceneFamily::kHall,
+                                         SceneFamily::kJunction};
+  pair.layout = dynamic ? pair.family : kGeometries[uniformInt(rng, 0, 3)];
   const int walkers = !dynamic ? 0
                       : pair.layout == SceneFamily::kHall ? uniformInt(rng, config_.crowd_min, config_.crowd_max)
                                                           : uniformInt(rng, config_.people_min, config_.people_max);
