@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <polarscan/simulation/ray_caster.h>
@@ -53,6 +54,9 @@ struct PairGeneratorConfig {
   */
 class PairGenerator {
  public:
+  using Ptr = std::shared_ptr<PairGenerator>;
+  using ConstPtr = std::shared_ptr<const PairGenerator>;
+
   /** \brief Validates the config (throws std::invalid_argument). */
   explicit PairGenerator(const PairGeneratorConfig& config);
 
