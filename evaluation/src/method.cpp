@@ -16,13 +16,6 @@ const std::array<std::pair<MatcherKind, const char*>, 4> kMatcherNames{{
     {MatcherKind::kNdt2d, "ndt2d"},
 }};
 
-const std::array<std::pair<Interpolation, const char*>, 4> kInterpolationNames{{
-    {Interpolation::kLinear, "linear"},
-    {Interpolation::kNearest, "nearest"},
-    {Interpolation::kPolynomial, "polynomial"},
-    {Interpolation::kCartesian, "cartesian"},
-}};
-
 template <typename Table>
 std::string joinNames(const Table& table) {
   std::string out;
@@ -31,16 +24,11 @@ std::string joinNames(const Table& table) {
 }
 
 Interpolation parseInterpolationName(const std::string& name, const std::string& method) {
-  for (const auto& entry : kInterpolationNames)
-    if (name == entry.second) return entry.first;
-  throw MethodError("method '" + method + "': unknown interpolation '" + name + "' (valid: " +
-                    joinNames(kInterpolationNames) + ")");
-}
-
-std::string interpolationName(Interpolation interpolation) {
-  for (const auto& entry : kInterpolationNames)
-    if (interpolation == entry.first) return entry.second;
-  return "?";
+  try {
+    return parseInterpolation(name);
+  } catch (const std::invalid_argument& e) {
+    throw MethodError("method '" + method + "': " + e.what());
+  }
 }
 
 }  // namespace
@@ -55,7 +43,7 @@ std::string toString(MatcherKind matcher) {
 
 std::string toString(const Method& method) {
   std::string out = toString(method.matcher);
-  if (method.restore) out += "+" + interpolationName(*method.restore);
+  if (method.restore) out += std::string("+") + polarscan::toString(*method.restore);
   return out;
 }
 
@@ -99,7 +87,9 @@ std::vector<Method> parseMethodList(const std::string& text) {
 
 std::vector<Method> defaultMethods() {
   std::vector<Method> methods{{MatcherKind::kPsm, std::nullopt}};
-  for (const auto& entry : kInterpolationNames) methods.push_back({MatcherKind::kPsm, entry.first});
+  for (Interpolation i : {Interpolation::kLinear, Interpolation::kNearest, Interpolation::kPolynomial,
+                          Interpolation::kCartesian})
+    methods.push_back({MatcherKind::kPsm, i});
   methods.push_back({MatcherKind::kIcp, std::nullopt});
   methods.push_back({MatcherKind::kIcp, Interpolation::kLinear});
   return methods;

@@ -10,6 +10,7 @@
 #include <pcl/registration/ndt_2d.h>
 #include <pcl/registration/transformation_estimation_2D.h>
 
+#include <polarscan/filters/scan_restoration.h>
 #if POLARSCAN_EVALUATION_HAS_PSM
 #include <polarscan/registration/polar_scan_matching.h>
 #endif
@@ -87,19 +88,15 @@ struct MethodRunner::Impl {
   Method method;
   MatcherConfig config;
   Registration::Ptr matcher;
-#if POLARSCAN_EVALUATION_HAS_RESTORATION
   ScanRestoration<Point> restoration;
-#endif
 
   /** Restores `in` into `out` (a copy when the method has no restoration). */
   void restore(const ScanCloud& in, ScanCloud& out) {
-#if POLARSCAN_EVALUATION_HAS_RESTORATION
     if (method.restore) {
       restoration.setInputCloud(std::make_shared<ScanCloud>(in));
       restoration.filter(out);
       return;
     }
-#endif
     out = in;
   }
 
@@ -121,11 +118,7 @@ MethodRunner::MethodRunner(const Method& method, const MatcherConfig& config)
   impl_->method = method;
   impl_->config = config;
   impl_->matcher = makeMatcher(method, config);
-#if POLARSCAN_EVALUATION_HAS_RESTORATION
   if (method.restore) impl_->restoration.setInterpolation(*method.restore);
-#else
-  if (method.restore) throw MethodError("method '" + toString(method) + "': this build has no ScanRestoration");
-#endif
 }
 
 MethodRunner::~MethodRunner() = default;

@@ -5,14 +5,7 @@
 #include <string>
 #include <vector>
 
-#if POLARSCAN_EVALUATION_HAS_RESTORATION
-#include <polarscan/filters/scan_restoration.h>
-#else
-// Transitional until filters/ provides ScanRestoration: the same enumerators, restoration unavailable.
-namespace polarscan {
-enum class Interpolation { kLinear, kNearest, kPolynomial, kCartesian };
-}  // namespace polarscan
-#endif
+#include <polarscan/filters/interpolation.h>
 
 namespace polarscan {
 namespace evaluation {

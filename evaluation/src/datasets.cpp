@@ -1,0 +1,207 @@
+#include <polarscan/evaluation/datasets.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <stdexcept>
+
+#include <polarscan/io/laser_scan.h>
+#include <polarscan/io/scan_pcd.h>
+#include <polarscan/simulation/ray_caster.h>
+#include <polarscan/simulation/truth_table.h>
+#if POLARSCAN_EVALUATION_HAS_ROSBAG
+#include <polarscan/io/rosbag_scans.h>
+#endif
+
+namespace polarscan {
+namespace evaluation {
+
+namespace {
+
+simulation::Pose2 toPose2(const io::Pose2D& p) { return {p.x, p.y, p.theta}; }
+
+Eigen::Vector3d between(const io::Pose2D& from, const io::Pose2D& to) {
+  const simulation::Pose2 r = simulation::relativePose(toPose2(from), toPose2(to));
+  return {r.x, r.y, r.theta};
+}
+
+std::string formatStamp(double t) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6f", t);
+  return buffer;
+}
+
+bool samePose(const io::Pose2D& a, const io::Pose2D& b) {
+  constexpr double kTolerance = 1e-6;
+  return std::abs(a.x - b.x) < kTolerance && std::abs(a.y - b.y) < kTolerance &&
+         std::abs(a.theta - b.theta) < kTolerance;
+}
+
+bool full(const std::vector<EvalPair>& pairs, std::size_t limit) { return limit > 0 && pairs.size() >= limit; }
+
+}  // namespace
+
+ScanCloud::Ptr scanCloud(const io::LaserScan& scan) {
+  auto cloud = std::make_shared<ScanCloud>();
+  io::toPointCloud(scan, *cloud);
+  return cloud;
+}
+
+std::vector<EvalPair> loadPairDirectory(const std::string& dir, std::size_t limit) {
+  std::vector<EvalPair> pairs;
+  for (const auto& row : simulation::readTruthTable(dir + "/truth.tsv")) {
+    if (full(pairs, limit)) break;
+    EvalPair pair;
+    pair.id = row.id;
+    pair.family = row.family;
+    pair.truth = {row.dx, row.dy, row.dtheta};
+    auto reference = std::make_shared<ScanCloud>();
+    auto current = std::make_shared<ScanCloud>();
+    io::loadScanPCD(dir + "/" + row.id + "_ref.pcd", *reference);
+    io::loadScanPCD(dir + "/" + row.id + "_cur.pcd", *current);
+    pair.reference = reference;
+    pair.current = current;
+    pairs.push_back(std::move(pair));
+  }
+  return pairs;
+}
+
+std::vector<EvalPair> relationPairs(const std::vector<io::CarmenRecord>& scans,
+                                    const std::vector<io::Relation>& relations, double max_gap, std::size_t limit,
+                                    LoadStats* stats) {
+  if (!(max_gap > 0.0)) throw std::invalid_argument("max_gap must be > 0 s, got " + std::to_string(max_gap));
+  LoadStats local;
+  LoadStats& s = stats ? *stats : local;
+  s = LoadStats();
+  std::vector<EvalPair> pairs;
+  std::vector<ScanCloud::ConstPtr> clouds(scans.size());
+  auto cloudOf = [&](long i) {
+    if (!clouds[i]) clouds[i] = scanCloud(scans[i].scan);
+    return clouds[i];
+  };
+  for (const auto& relation : relations) {
+    if (full(pairs, limit)) break;
+    ++s.candidates;
+    if (std::abs(relation.t2 - relation.t1) > max_gap) {
+      ++s.too_far_apart;
+      continue;
+    }
+    const long i1 = io::findNearestRecord(scans, relation.t1);
+    const long i2 = io::findNearestRecord(scans, relation.t2);
+    if (i1 < 0 || i2 < 0) {
+      ++s.scan_not_found;
+      continue;
+    }
+    EvalPair pair;
+    pair.id = formatStamp(relation.t1) + "-" + formatStamp(relation.t2);
+    pair.reference = cloudOf(i1);
+    pair.current = cloudOf(i2);
+    pair.guess = between(scans[i1].odom, scans[i2].odom);
+    pair.truth = {relation.x, relation.y, relation.yaw};
+    pairs.push_back(std::move(pair));
+  }
+  s.kept = pairs.size();
+  return pairs;
+}
+
+std::vector<EvalPair> loadRelationPairs(const std::string& log, const std::string& relations, double max_gap,
+                                        std::size_t limit, LoadStats* stats) {
+  std::vector<io::CarmenRecord> scans;
+  io::CarmenLogReader reader(log);
+  io::CarmenRecord record;
+  while (reader.next(record))
+    if (record.hasScan()) scans.push_back(record);
+  std::stable_sort(scans.begin(), scans.end(),
+                   [](const io::CarmenRecord& a, const io::CarmenRecord& b) { return a.timestamp < b.timestamp; });
+  return relationPairs(scans, io::readRelations(relations), max_gap, limit, stats);
+}
+
+std::vector<EvalPair> keyframePairs(const std::vector<io::CarmenRecord>& records, std::size_t limit,
+                                    LoadStats* stats) {
+  LoadStats local;
+  LoadStats& s = stats ? *stats : local;
+  s = LoadStats();
+  struct Keyframe {
+    const io::CarmenRecord* scan;
+    std::optional<io::Pose2D> odometry;
+  };
+  std::vector<Keyframe> keyframes;
+  const io::CarmenRecord* previous = nullptr;
+  for (const auto& r : records) {
+    if (r.hasScan()) {
+      keyframes.push_back({&r, std::nullopt});
+    } else {
+      const bool echo = previous && previous->hasScan() && samePose(r.odom, previous->laser);
+      if (!echo && !keyframes.empty() && !keyframes.back().odometry) keyframes.back().odometry = r.odom;
+    }
+    previous = &r;
+  }
+  std::vector<EvalPair> pairs;
+  ScanCloud::ConstPtr reference;
+  for (std::size_t k = 1; k < keyframes.size() && !full(pairs, limit); ++k) {
+    ++s.candidates;
+    const Keyframe& a = keyframes[k - 1];
+    const Keyframe& b = keyframes[k];
+    EvalPair pair;
+    pair.id = std::to_string(k);
+    pair.reference = reference ? reference : scanCloud(a.scan->scan);
+    pair.current = scanCloud(b.scan->scan);
+    reference = pair.current;
+    pair.truth = between(a.scan->laser, b.scan->laser);
+    if (a.odometry && b.odometry)
+      pair.guess = between(*a.odometry, *b.odometry);
+    else
+      ++s.without_odometry;
+    pairs.push_back(std::move(pair));
+  }
+  s.kept = pairs.size();
+  return pairs;
+}
+
+std::vector<EvalPair> loadKeyframePairs(const std::string& log, std::size_t limit, LoadStats* stats) {
+  std::vector<io::CarmenRecord> records;
+  io::CarmenLogReader reader(log);
+  io::CarmenRecord record;
+  std::size_t scans = 0;
+  while (reader.next(record)) {
+    if (record.hasScan() && limit > 0 && scans++ > limit) break;
+    records.push_back(record);
+  }
+  return keyframePairs(records, limit, stats);
+}
+
+std::vector<EvalPair> loadStationaryBagPairs(const std::string& bag, const std::string& topic, std::size_t limit,
+                                             LoadStats* stats) {
+#if POLARSCAN_EVALUATION_HAS_ROSBAG
+  LoadStats local;
+  LoadStats& s = stats ? *stats : local;
+  s = LoadStats();
+  io::RosbagScanReader reader(bag, topic);
+  io::LaserScan scan;
+  std::vector<EvalPair> pairs;
+  ScanCloud::ConstPtr first;
+  for (std::size_t index = 0; reader.next(scan) && !full(pairs, limit); ++index) {
+    if (!first) {
+      first = scanCloud(scan);
+      continue;
+    }
+    ++s.candidates;
+    EvalPair pair;
+    pair.id = std::to_string(index);
+    pair.reference = first;
+    pair.current = scanCloud(scan);
+    pairs.push_back(std::move(pair));
+  }
+  s.kept = pairs.size();
+  return pairs;
+#else
+  (void)limit;
+  (void)stats;
+  throw std::runtime_error("cannot read " + bag + " (topic " + topic +
+                           "): polarscan was built without ROS bag support (POLARSCAN_WITH_ROSBAG=OFF)");
+#endif
+}
+
+}  // namespace evaluation
+}  // namespace polarscan
