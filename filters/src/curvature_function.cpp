@@ -42,4 +42,17 @@ void computeCurvatureFunction(const ScanPoints& points, const ScanSegmentation& 
   }
 }
 
+double backwardCurvature(const ScanPoints& points, const ScanSegmentation& segmentation,
+                         const CurvatureFunction& curvature, double length_tolerance, std::size_t i) {
+  const int segment = segmentation.segment_index[i];
+  if (segment < 0 || segmentation.segments[static_cast<std::size_t>(segment)].first == i)
+    return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t first = segmentation.segments[static_cast<std::size_t>(segment)].first;
+  const std::vector<double>& s = curvature.arc_length;
+  std::size_t start = i - 1;
+  while (start > first && s[i] - s[start - 1] < (points[i] - points[start - 1]).norm() + length_tolerance) --start;
+  const Eigen::Vector2d chord = points[i] - points[start];
+  return std::atan2(chord.y(), chord.x());
+}
+
 }  // namespace polarscan

@@ -93,7 +93,11 @@ RunRestoration restoreRun(const RunContext& c, std::size_t is, std::size_t ie, I
   const std::size_t left = is - 1;
   const std::size_t right = ie + 1;
   const std::size_t l = ie - is + 1;
-  const double g_left = c.curvature.value[left];
+  const auto leftCurvature = [&](std::size_t i) {
+    const double backward = backwardCurvature(c.points, c.segmentation, c.curvature, c.length_tolerance, i);
+    return std::isfinite(backward) ? backward : c.curvature.value[i];
+  };
+  const double g_left = leftCurvature(left);
   const double g_right = c.curvature.value[right];
   RunRestoration result;
   result.used = method;
@@ -113,7 +117,7 @@ RunRestoration restoreRun(const RunContext& c, std::size_t is, std::size_t ie, I
     // Angles unwrapped around g_{is-1}; indices relative to is - 1 (t = -1, 0, l + 1, l + 2).
     const double d = static_cast<double>(l);
     const Eigen::Vector4d t(-1.0, 0.0, d + 1.0, d + 2.0);
-    const Eigen::Vector4d g(wrapAngle(c.curvature.value[is - 2] - g_left), 0.0, wrapAngle(g_right - g_left),
+    const Eigen::Vector4d g(wrapAngle(leftCurvature(is - 2) - g_left), 0.0, wrapAngle(g_right - g_left),
                             wrapAngle(c.curvature.value[ie + 2] - g_left));
     const Eigen::Vector4d a = fitCubic(t, g);  // Eq. (19) with n = 3
     for (std::size_t k = 1; k <= l; ++k) {

@@ -34,10 +34,10 @@ void findGradientRuns(const Segment& s, const std::vector<double>& gradient, dou
     std::size_t cluster_end = j;  // consecutive peaks are one turn
     while (cluster_end + 1 < s.last && peak(cluster_end + 1)) ++cluster_end;
     if (!open) {
-      a = cluster_end;
+      a = j;  // the first turn leaves the static surface after point j
       open = true;
     } else {
-      targets.push_back(RestorationTarget{a + 1, j, TargetReason::kCurvatureGradient});
+      targets.push_back(RestorationTarget{a + 1, cluster_end, TargetReason::kCurvatureGradient});
       open = false;
     }
     j = cluster_end + 1;

@@ -68,7 +68,8 @@ void ScanRestorer::markTargets(std::size_t beam_count) {
 }
 
 void ScanRestorer::restoreRuns() {
-  const RunContext context{points_, diagnostics_.curvature, diagnostics_.segmentation, is_target_};
+  const RunContext context{points_, diagnostics_.curvature, diagnostics_.segmentation, is_target_,
+                           parameters_.length_tolerance};
   for (RestorationRun& run : diagnostics_.runs) {
     if (run.outcome != RunOutcome::kRestored) continue;
     run.restoration =

@@ -211,9 +211,10 @@ TEST(RestorationTargets, GradientRunsInsideOtherSegments) {
   c.gradient.assign(100, 0.0);
   c.gradient[20] = 40 * kDeg;   // opens: point 20 is still static
   c.gradient[25] = -35 * kDeg;  // closes: point 26 is static again -> 21..25
-  c.gradient[40] = 31 * kDeg;   // a turn spread over two points opens after its last index
+  c.gradient[40] = 31 * kDeg;   // a turn spread over two points opens after its first index
   c.gradient[41] = 45 * kDeg;
-  c.gradient[45] = 50 * kDeg;   // -> 42..45
+  c.gradient[45] = 50 * kDeg;   // a closing cluster closes at its last index -> 41..46
+  c.gradient[46] = 90 * kDeg;
   c.gradient[60] = 29 * kDeg;   // below p
   c.gradient[70] = 90 * kDeg;   // opens, never closed in this segment: dropped
   std::vector<RestorationTarget> t;
@@ -222,8 +223,8 @@ TEST(RestorationTargets, GradientRunsInsideOtherSegments) {
   EXPECT_EQ(t[0].first, 21u);
   EXPECT_EQ(t[0].last, 25u);
   EXPECT_EQ(t[0].reason, TargetReason::kCurvatureGradient);
-  EXPECT_EQ(t[1].first, 42u);
-  EXPECT_EQ(t[1].last, 45u);
+  EXPECT_EQ(t[1].first, 41u);
+  EXPECT_EQ(t[1].last, 46u);
 }
 
 TEST(RestorationTargets, FlagDoesNotCarryOverIntoTheNextSegment) {
@@ -324,7 +325,7 @@ TEST(Interpolation, PolynomialFallsBackToLinearWithoutTwoNeighboursEachSide) {
   CurvatureFunction c;
   computeCurvatureFunction(p, s, 0.01, c);
   const std::vector<std::uint8_t> target{0, 1, 1, 1, 0, 0};
-  const RunContext context{p, c, s, target};
+  const RunContext context{p, c, s, target, 0.01};
   std::vector<double> scratch;
   Eigen::Vector2d out[3];
   const RunRestoration r = restoreRun(context, 1, 3, Interpolation::kPolynomial, scratch, out);
@@ -343,7 +344,7 @@ TEST(Interpolation, PolynomialFollowsACubicCurvatureFunction) {
   CurvatureFunction c;
   computeCurvatureFunction(p, s, 0.01, c);
   const std::vector<std::uint8_t> target{0, 0, 0, 1, 1, 1, 0, 0, 0};
-  const RunContext context{p, c, s, target};
+  const RunContext context{p, c, s, target, 0.01};
   std::vector<double> scratch;
   Eigen::Vector2d out[3];
   const RunRestoration r = restoreRun(context, 3, 5, Interpolation::kPolynomial, scratch, out);

@@ -34,4 +34,13 @@ struct CurvatureFunction {
 void computeCurvatureFunction(const ScanPoints& points, const ScanSegmentation& segmentation,
                               double length_tolerance, CurvatureFunction& out);
 
+/** \brief The curvature value at point i seen from behind: Eq. (10) run backwards from i inside its
+  * segment (the longest straight chain ending at i), Eq. (11) over that chain, pointing forwards [rad].
+  * NaN when i has no predecessor in its segment. Where a segment ends, g_i of Eq. (11) only spans the
+  * one or two points left before the end (g_N = g_{N-1}) and is noise; this is the tangent of the
+  * static surface arriving at i. `curvature` must come from computeCurvatureFunction (its arc_length).
+  */
+double backwardCurvature(const ScanPoints& points, const ScanSegmentation& segmentation,
+                         const CurvatureFunction& curvature, double length_tolerance, std::size_t i);
+
 }  // namespace polarscan

@@ -62,6 +62,8 @@ struct RunContext {
   const ScanSegmentation& segmentation;
   /** \brief Per beam: 1 for a restoration target. */
   const std::vector<std::uint8_t>& is_target;
+  /** \brief U of Eq. (10) [m], for backwardCurvature. */
+  double length_tolerance;
 };
 
 /** \brief Result of restoring one run of targets. */
@@ -76,6 +78,11 @@ struct RunRestoration {
 };
 
 /** \brief Restores beams is..ie from the anchors is-1 and ie+1, which must be returns and no targets.
+  *
+  * The curvature values on the left (g_{is-1}, and g_{is-2} for the polynomial) are backwardCurvature():
+  * Eq. (11) looks forwards, and forwards from is-1 lies the end of its segment (or the turn into a door),
+  * so g_{is-1} would span one or two points. On the right g_{ie+1}, g_{ie+2} of Eq. (11) look along the
+  * static surface and are used as they are. A side without a backward value takes g of Eq. (11).
   * `out` receives ie - is + 1 points; `scratch` is reused to avoid allocations. */
 RunRestoration restoreRun(const RunContext& context, std::size_t is, std::size_t ie, Interpolation method,
                           std::vector<double>& scratch, Eigen::Vector2d* out);

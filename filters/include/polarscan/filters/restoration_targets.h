@@ -43,8 +43,9 @@ struct TargetParameters {
   * FALSE no run would ever open; we open on FALSE and close on TRUE. Since theta_j = g_{j+1} - g_j is the
   * turn between points j and j+1, a run opened at peak a and closed at peak b marks a+1..b (point a is
   * still on the static surface, b+1 is back on it; Table 3's a..b would also remove the anchor a).
-  * Consecutive peak indices form one turn (a run is opened after the last and closed at the first index
-  * of such a cluster). A run still open at the end of a segment is dropped (no anchor to restore it from),
+  * Consecutive peak indices form one turn (a turn spread over several points, or a jump followed by the
+  * turn back onto the wall); the run takes such a cluster in whole: it opens after the first index of an
+  * opening cluster and closes at the last index of a closing one, so both anchors are static points. A run still open at the end of a segment is dropped (no anchor to restore it from),
   * and a flag never carries over into the next segment (Table 3 initialises it once, before all segments).
   * Targets are returned in bearing order and never overlap.
   */

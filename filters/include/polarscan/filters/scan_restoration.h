@@ -51,7 +51,7 @@ class ScanRestoration : public pcl::Filter<PointT> {
   void setBreakpointDistance(double distance) { parameters().segmentation.distance = distance; }
   double getBreakpointDistance() const { return parameters().segmentation.distance; }
 
-  /** \brief Threshold U of Eq. (10) [m]; default 0.02; range > 0. */
+  /** \brief Threshold U of Eq. (10) [m]; default 0.01; range > 0. */
   void setLengthTolerance(double u) { parameters().length_tolerance = u; }
   double getLengthTolerance() const { return parameters().length_tolerance; }
 

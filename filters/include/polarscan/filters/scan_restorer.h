@@ -9,9 +9,11 @@ struct RestorationParameters {
   /** \brief Section 3.1. */
   SegmentationParameters segmentation;
   /** \brief Threshold U of Eq. (10) [m]: how much longer than its chord a chain of points may be and
-    * still count as straight; default 0.02 (twice the range noise sigma; the paper gives no value);
-    * range > 0. Larger values smooth g over noise but round corners. */
-  double length_tolerance = 0.02;
+    * still count as straight; default 0.01 (the range noise sigma of Figure 2; the paper gives no value);
+    * range > 0. Larger values smooth g over range noise but let chains run round corners, spreading a
+    * turn over several gradients (at 0.02 m a 40 deg door hinge seen at 6 m with 1 deg beams shows as
+    * three gradients of 8-16 deg and escapes p = 30 deg). */
+  double length_tolerance = 0.01;
   /** \brief Section 3.3. */
   TargetParameters targets;
   /** \brief Section 3.4; default kLinear (the method of the paper's Figure 14). */

@@ -39,7 +39,7 @@ struct TargetSizeBounds {
   * Table A1) and theta_min = 2.510 deg, c1 = 0.0139. This function implements (A1)-(A2); the filter
   * keeps the published c1 = 0.035, c2 = 0.062 as defaults because the paper's experiments used them.
   * \throws std::invalid_argument naming the parameter when the scenario is impossible (d_min > d_max,
-  *         R > 2 d_min, non-positive values).
+  *         non-positive R, D or resolution, negative M or e, N = 0).
   */
 TargetSizeBounds computeTargetSizeBounds(const ObstacleScenario& scenario);
 

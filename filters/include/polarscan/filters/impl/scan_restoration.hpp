@@ -48,8 +48,9 @@ void ScanRestoration<PointT>::applyFilter(PointCloud& output) {
     const long beam = geometry.beamIndex(bearing);
     if (beam >= 0) output[static_cast<std::size_t>(beam)] = p;
   }
+  const std::vector<std::uint8_t>& is_restored = restorer_.getDiagnostics().restored;
   for (std::size_t i = 0; i < n; ++i) {
-    if (!isReturn(restored[i])) continue;
+    if (!is_restored[i]) continue;  // other beams keep their input point bit for bit
     output[i].x = static_cast<float>(restored[i].x());
     output[i].y = static_cast<float>(restored[i].y());
   }

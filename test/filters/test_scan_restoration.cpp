@@ -1,0 +1,439 @@
+// ScanRestoration<PointT> on ray-cast scans with known static surfaces, its layout and its edge cases.
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <limits>
+#include <random>
+
+#include <pcl/point_types.h>
+
+#include <polarscan/common/scan_cloud.h>
+#include <polarscan/filters/scan_restoration.h>
+#include <polarscan/filters/target_size_bounds.h>
+
+#include "restoration_scenes.h"
+
+namespace polarscan {
+namespace {
+
+using test::kDeg;
+using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+const float kNaN = std::numeric_limits<float>::quiet_NaN();
+const Interpolation kAllInterpolations[] = {Interpolation::kLinear, Interpolation::kNearest,
+                                            Interpolation::kPolynomial, Interpolation::kCartesian};
+
+Cloud::Ptr cloudOf(const PolarScan& scan) {
+  Cloud::Ptr cloud(new Cloud);
+  fromPolarScan(scan, *cloud);
+  return cloud;
+}
+
+Cloud restore(ScanRestoration<pcl::PointXYZ>& filter, const PolarScan& scan) {
+  filter.setInputCloud(cloudOf(scan));
+  Cloud out;
+  filter.filter(out);
+  return out;
+}
+
+bool finite(const pcl::PointXYZ& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+/** Largest |x - wall_x| over the finite points of a cloud [m]. */
+double maxWallDistance(const Cloud& cloud, double wall_x) {
+  double worst = 0.0;
+  for (const auto& p : cloud) if (finite(p)) worst = std::max(worst, std::abs(p.x - wall_x));
+  return worst;
+}
+
+/** Beams whose ray hits a disc of the scene before anything else. */
+std::vector<std::size_t> legBeams(const simulation::Scene& scene, const PolarScan& scan) {
+  simulation::Scene legs;
+  legs.discs = scene.discs;
+  std::vector<std::size_t> beams;
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    const double r = simulation::castRay(legs, Eigen::Vector2d::Zero(), scan.geometry.bearing(i));
+    if (std::isfinite(r) && std::abs(r - scan.ranges[i]) < 1e-4) beams.push_back(i);
+  }
+  return beams;
+}
+
+// --- a wall occluded by people's legs ----------------------------------------------------------------
+
+struct LegCase {
+  const char* name;
+  SensorModel sensor;
+  std::vector<double> distances;  // one person per distance [m]
+  double noise;                   // range noise sigma [m]
+};
+
+/** The filter for a leg case: the published bounds at 181 beams; Appendix A for 0.13 m legs up to 3 m
+  * otherwise (the published c1 = 0.035 keeps 181-beam legs beyond ~1.2 m: they cover < 7 beams). */
+ScanRestoration<pcl::PointXYZ> legFilter(const LegCase& c, Interpolation interpolation) {
+  ScanRestoration<pcl::PointXYZ> f;
+  f.setInterpolation(interpolation);
+  if (c.sensor != SensorModel::kSickLms200_181) {
+    const SensorSpec spec = sensorSpec(c.sensor);
+    ObstacleScenario scenario;
+    scenario.obstacle_diameter = 2.0 * test::kLegRadius;
+    scenario.beam_count = spec.geometry.beam_count;
+    scenario.resolution = spec.geometry.angle_increment;
+    const TargetSizeBounds b = computeTargetSizeBounds(scenario);
+    f.setTargetSizeBounds(b.c1, b.c2);
+  }
+  return f;
+}
+
+/** Worst distance of the restored scan from the hidden wall; checks every leg beam was restored. */
+double restoreLegs(const LegCase& c, Interpolation interpolation) {
+  simulation::Scene scene = test::wallScene(4.0);
+  const double bearings[] = {-25 * kDeg, 5 * kDeg, 30 * kDeg};
+  for (std::size_t k = 0; k < c.distances.size(); ++k) test::addPerson(scene, c.distances[k], bearings[k]);
+  const simulation::RangeSensor sensor = simulation::RangeSensor::fromModel(c.sensor, c.noise);
+  std::mt19937 rng(7);
+  const PolarScan scan = simulation::castScan(scene, simulation::Pose2{}, sensor, &rng);
+  ScanRestoration<pcl::PointXYZ> f = legFilter(c, interpolation);
+  const Cloud out = restore(f, scan);
+  EXPECT_EQ(out.size(), scan.ranges.size());
+  const std::vector<std::size_t> legs = legBeams(scene, scan);
+  EXPECT_GT(legs.size(), 0u);
+  for (std::size_t i : legs) EXPECT_TRUE(f.getDiagnostics().restored[i]) << c.name << ": leg beam " << i << " kept";
+  return maxWallDistance(out, 4.0);
+}
+
+const LegCase kLegCases[] = {
+    {"lms200-181, person at 1 m", SensorModel::kSickLms200_181, {1.0}, 0.0},
+    {"utm30lx-1081, people at 1, 2, 3 m", SensorModel::kHokuyoUtm30lx, {1.0, 2.0, 3.0}, 0.0},
+    {"utm30lx-1081, people at 1, 2, 3 m, noise 5 mm", SensorModel::kHokuyoUtm30lx, {1.0, 2.0, 3.0}, 0.005},
+};
+
+TEST(ScanRestorationLegs, LinearAndCartesianPutTheHiddenWallBackWithin3cm) {
+  for (const LegCase& c : kLegCases)
+    for (Interpolation i : {Interpolation::kLinear, Interpolation::kCartesian}) {
+      const double worst = restoreLegs(c, i);
+      std::cout << "[ legs ] " << c.name << ", " << toString(i) << ": worst " << worst * 100 << " cm\n";
+      EXPECT_LE(worst, 0.03 + 3.0 * c.noise) << c.name << ", " << toString(i);
+      if (c.noise == 0.0) {
+        EXPECT_LE(worst, 0.03) << c.name << ", " << toString(i);
+      }
+    }
+}
+
+TEST(ScanRestorationLegs, NearestAndPolynomialStayWithinLooserBounds) {
+  // Measured (see docs/restoration.md): without noise both put the wall back to < 0.1 mm like linear.
+  // With 5 mm noise nearest stays within ~2 cm, but the cubic, fitted through two pairs of adjacent
+  // samples, turns the small difference between g_{is-2} and g_{is-1} into a slope it extrapolates over
+  // the 30-40 beams of a leg at 1 m: ~0.45 m. Bounds: 5 cm for nearest, 3 cm / 0.6 m for the polynomial.
+  for (const LegCase& c : kLegCases)
+    for (Interpolation i : {Interpolation::kNearest, Interpolation::kPolynomial}) {
+      const double worst = restoreLegs(c, i);
+      std::cout << "[ legs ] " << c.name << ", " << toString(i) << ": worst " << worst * 100 << " cm\n";
+      const double bound = i == Interpolation::kNearest ? 0.05 : (c.noise == 0.0 ? 0.03 : 0.6);
+      EXPECT_LE(worst, bound) << c.name << ", " << toString(i);
+    }
+}
+
+TEST(ScanRestorationLegs, TouchingLegsAreAdjacentTargetsRestoredAsOneRun) {
+  simulation::Scene scene = test::wallScene(4.0);
+  scene.discs.push_back({{1.0, 0.0}, test::kLegRadius});
+  scene.discs.push_back({{1.2, 0.13}, test::kLegRadius});  // behind and beside: a jump, no wall between
+  const PolarScan scan = simulation::castScan(scene, simulation::Pose2{}, simulation::RangeSensor{});
+  ScanRestoration<pcl::PointXYZ> f;
+  f.setTargetSizeBounds(2.0 / 181.0, 0.062);
+  const Cloud out = restore(f, scan);
+  const RestorationDiagnostics& d = f.getDiagnostics();
+  ASSERT_EQ(d.targets.size(), 2u);
+  EXPECT_EQ(d.targets[0].last + 1, d.targets[1].first);
+  ASSERT_EQ(d.runs.size(), 1u);
+  EXPECT_EQ(d.runs[0].first, d.targets[0].first);
+  EXPECT_EQ(d.runs[0].last, d.targets[1].last);
+  EXPECT_EQ(d.runs[0].outcome, RunOutcome::kRestored);
+  EXPECT_LE(maxWallDistance(out, 4.0), 0.03);
+}
+
+// --- a door opened in a wall -------------------------------------------------------------------------
+
+TEST(ScanRestorationDoor, GradientRuleFindsTheOpenedDoor) {
+  const test::DoorScene door;
+  const simulation::Scene scene = door.scene();
+  const PolarScan scan = simulation::castScan(scene, door.pose(), simulation::RangeSensor{});
+  for (Interpolation i : {Interpolation::kLinear, Interpolation::kCartesian}) {
+    ScanRestoration<pcl::PointXYZ> f;
+    f.setInterpolation(i);
+    const Cloud out = restore(f, scan);
+    const RestorationDiagnostics& d = f.getDiagnostics();
+    ASSERT_EQ(d.targets.size(), 1u);
+    EXPECT_EQ(d.targets[0].reason, TargetReason::kCurvatureGradient);
+    // Every beam on the door leaf is in the target; the door shares one segment with the wall.
+    simulation::Scene leaf_only;
+    leaf_only.walls.push_back(door.doorLeaf());
+    std::size_t leaf_beams = 0;
+    for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
+      const double r = simulation::castRay(leaf_only, {door.sensor_x, 0.0}, M_PI / 2 + scan.geometry.bearing(b));
+      if (!std::isfinite(r) || std::abs(r - scan.ranges[b]) > 1e-4 || r > door.wall_y - 0.01) continue;
+      ++leaf_beams;
+      EXPECT_GE(b, d.targets[0].first);
+      EXPECT_LE(b, d.targets[0].last);
+    }
+    EXPECT_GE(leaf_beams, 5u);
+    EXPECT_EQ(d.segmentation.segment_index[d.targets[0].first], d.segmentation.segment_index[d.targets[0].last]);
+    // The restored scan shows the closed wall (sensor x is the distance towards the wall).
+    EXPECT_LE(maxWallDistance(out, door.wall_y), 0.03) << toString(i);
+  }
+}
+
+// --- scans that must come back unchanged -------------------------------------------------------------
+
+TEST(ScanRestorationStatic, ScanWithoutSmallSegmentsOrSharpTurnsIsReturnedUnchanged) {
+  const PolarScan scan =
+      simulation::castScan(test::polygonScene(16, 3.0), simulation::Pose2{}, simulation::RangeSensor{});
+  for (Interpolation i : kAllInterpolations) {
+    ScanRestoration<pcl::PointXYZ> f;
+    f.setInterpolation(i);
+    const Cloud::Ptr in = cloudOf(scan);
+    f.setInputCloud(in);
+    Cloud out;
+    f.filter(out);
+    EXPECT_TRUE(f.getDiagnostics().targets.empty());
+    ASSERT_EQ(out.size(), in->size());
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      EXPECT_EQ(out[k].x, (*in)[k].x);
+      EXPECT_EQ(out[k].y, (*in)[k].y);
+    }
+  }
+}
+
+TEST(ScanRestorationEdges, NaNOnlyInputIsPassedThrough) {
+  Cloud::Ptr in(new Cloud);
+  in->resize(181);
+  for (auto& p : *in) p.x = p.y = p.z = kNaN;
+  ScanRestoration<pcl::PointXYZ> f;
+  f.setInputCloud(in);
+  Cloud out;
+  f.filter(out);
+  ASSERT_EQ(out.size(), 181u);
+  for (const auto& p : out) EXPECT_FALSE(finite(p));
+  EXPECT_FALSE(f.getDiagnostics().note.empty());
+  f.setScanGeometry(ScanGeometry::centered(181, M_PI));  // the same with a known grid
+  f.filter(out);
+  ASSERT_EQ(out.size(), 181u);
+  for (const auto& p : out) EXPECT_FALSE(finite(p));
+}
+
+TEST(ScanRestorationEdges, FewerThanFivePoints) {
+  for (std::size_t n : {2u, 3u, 4u}) {
+    PolarScan scan;
+    scan.geometry = ScanGeometry::centered(n, 3 * kDeg);  // increment below lambda
+    scan.ranges.assign(n, 1.0f);
+    ScanRestoration<pcl::PointXYZ> f;
+    f.setScanGeometry(scan.geometry);
+    f.setTargetSizeBounds(0.0, 1.0);  // every segment is a target: still nothing to anchor on
+    const Cloud out = restore(f, scan);
+    ASSERT_EQ(out.size(), n);
+    const Cloud::Ptr in = cloudOf(scan);
+    for (std::size_t k = 0; k < n; ++k) EXPECT_FLOAT_EQ(out[k].x, (*in)[k].x);
+  }
+}
+
+TEST(ScanRestorationEdges, TargetsTouchingTheFirstOrLastBeamOrNoReturnsStayUnchanged) {
+  // A leg at 1 m fills beams 0..7; another ends at the last beam; a third borders beams without return.
+  PolarScan scan;
+  scan.geometry = ScanGeometry::centered(181, M_PI);
+  scan.ranges.assign(181, 3.0f);
+  for (std::size_t i = 0; i <= 7; ++i) scan.ranges[i] = 1.0f;
+  for (std::size_t i = 172; i <= 180; ++i) scan.ranges[i] = 1.0f;
+  for (std::size_t i = 90; i <= 97; ++i) scan.ranges[i] = 1.0f;
+  scan.ranges[89] = kNaN;
+  for (std::size_t i = 120; i <= 127; ++i) scan.ranges[i] = 1.0f;
+  scan.ranges[128] = kNaN;
+  ScanRestoration<pcl::PointXYZ> f;
+  const Cloud out = restore(f, scan);
+  const RestorationDiagnostics& d = f.getDiagnostics();
+  ASSERT_EQ(d.runs.size(), 4u);
+  EXPECT_EQ(d.runs[0].outcome, RunOutcome::kNoLeftNeighbour);
+  EXPECT_EQ(d.runs[1].outcome, RunOutcome::kNoLeftNeighbour);
+  EXPECT_EQ(d.runs[2].outcome, RunOutcome::kNoRightNeighbour);
+  EXPECT_EQ(d.runs[3].outcome, RunOutcome::kNoRightNeighbour);
+  const Cloud::Ptr in = cloudOf(scan);
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    EXPECT_FALSE(d.restored[k]);
+    EXPECT_EQ(finite(out[k]), finite((*in)[k]));
+    if (finite(out[k])) {
+      EXPECT_EQ(out[k].x, (*in)[k].x);
+    }
+  }
+}
+
+TEST(ScanRestorationEdges, AllTargetsScanIsUnchanged) {
+  PolarScan scan;
+  scan.geometry = ScanGeometry::centered(181, M_PI);
+  scan.ranges.assign(181, kNaN);
+  for (std::size_t i = 60; i <= 67; ++i) scan.ranges[i] = 1.0f;  // the only returns: one leg
+  ScanRestoration<pcl::PointXYZ> f;
+  const Cloud out = restore(f, scan);
+  ASSERT_EQ(f.getDiagnostics().targets.size(), 1u);
+  const Cloud::Ptr in = cloudOf(scan);
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    EXPECT_EQ(finite(out[k]), finite((*in)[k]));
+    if (finite(out[k])) {
+      EXPECT_EQ(out[k].y, (*in)[k].y);
+    }
+  }
+}
+
+TEST(ScanRestorationEdges, CurvatureMethodsFallBackToCartesianBesideAOnePointSegment) {
+  // Wall at 3 m, a leg on beams 100..107, beam 98 without return: the left anchor 99 is a one-point
+  // segment without curvature value.
+  PolarScan scan;
+  scan.geometry = ScanGeometry::centered(181, M_PI);
+  scan.ranges.assign(181, 3.0f);
+  for (std::size_t i = 100; i <= 107; ++i) scan.ranges[i] = 1.0f;
+  scan.ranges[98] = kNaN;
+  for (Interpolation i : kAllInterpolations) {
+    ScanRestoration<pcl::PointXYZ> f;
+    f.setInterpolation(i);
+    const Cloud out = restore(f, scan);
+    const RestorationDiagnostics& d = f.getDiagnostics();
+    ASSERT_EQ(d.runs.size(), 1u);
+    EXPECT_EQ(d.runs[0].outcome, RunOutcome::kRestored);
+    EXPECT_EQ(d.runs[0].restoration.used, Interpolation::kCartesian);
+    for (std::size_t k = 100; k <= 107; ++k) EXPECT_NEAR(std::hypot(out[k].x, out[k].y), 3.0, 0.01);
+  }
+}
+
+TEST(ScanRestorationEdges, RandomScansNeverInventOrLoseReturns) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> range(0.3f, 6.0f);
+  std::uniform_int_distribution<int> coin(0, 9);
+  for (int trial = 0; trial < 200; ++trial) {
+    PolarScan scan;
+    scan.geometry = ScanGeometry::centered(181, M_PI);
+    scan.ranges.resize(181);
+    float r = range(rng);
+    for (auto& v : scan.ranges) {
+      const int c = coin(rng);
+      if (c == 0) r = range(rng);               // a jump
+      v = c == 1 ? kNaN : r + 0.01f * (c - 5);  // steps and holes
+    }
+    for (Interpolation i : kAllInterpolations) {
+      ScanRestoration<pcl::PointXYZ> f;
+      f.setInterpolation(i);
+      f.setScanGeometry(scan.geometry);
+      f.setTargetSizeBounds(0.01, 0.2);
+      const Cloud out = restore(f, scan);
+      ASSERT_EQ(out.size(), 181u);
+      for (std::size_t k = 0; k < 181; ++k) ASSERT_EQ(finite(out[k]), std::isfinite(scan.ranges[k])) << k;
+    }
+  }
+}
+
+// --- layout, fields, resampling, PCL interface ----------------------------------------------------------
+
+TEST(ScanRestorationLayout, RestoredBeamsLieOnTheirOwnBearingsAndFeedBackIntoTheScanModel) {
+  simulation::Scene scene = test::wallScene(4.0);
+  test::addPerson(scene, 1.0, 5 * kDeg);
+  const PolarScan scan = simulation::castScan(scene, simulation::Pose2{}, simulation::RangeSensor{});
+  for (Interpolation i : kAllInterpolations) {
+    ScanRestoration<pcl::PointXYZ> f;
+    f.setInterpolation(i);
+    const Cloud out = restore(f, scan);
+    std::size_t restored = 0;
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      if (!f.getDiagnostics().restored[k]) continue;
+      ++restored;
+      EXPECT_NEAR(std::atan2(out[k].y, out[k].x), scan.geometry.bearing(k), 1e-5);
+    }
+    EXPECT_GT(restored, 0u);
+    EXPECT_NO_THROW(toPolarScan(out, scan.geometry));
+  }
+}
+
+TEST(ScanRestorationLayout, WithoutResamplingCartesianPointsAreEquallySpacedOnTheChord) {
+  simulation::Scene scene = test::wallScene(4.0);
+  test::addPerson(scene, 1.0, 5 * kDeg);
+  const PolarScan scan = simulation::castScan(scene, simulation::Pose2{}, simulation::RangeSensor{});
+  ScanRestoration<pcl::PointXYZ> f;
+  f.setInterpolation(Interpolation::kCartesian);
+  f.setResampleToBearingGrid(false);
+  const Cloud out = restore(f, scan);
+  const Cloud::Ptr in = cloudOf(scan);
+  ASSERT_FALSE(f.getDiagnostics().runs.empty());
+  for (const RestorationRun& run : f.getDiagnostics().runs) {
+    const Eigen::Vector2d left((*in)[run.first - 1].x, (*in)[run.first - 1].y);
+    const Eigen::Vector2d right((*in)[run.last + 1].x, (*in)[run.last + 1].y);
+    for (std::size_t j = run.first; j <= run.last; ++j) {
+      const Eigen::Vector2d expected = cartesianLinear(left, right, j, run.first, run.last);
+      EXPECT_NEAR(out[j].x, expected.x(), 1e-5);
+      EXPECT_NEAR(out[j].y, expected.y(), 1e-5);
+    }
+  }
+}
+
+TEST(ScanRestorationLayout, OtherFieldsAreKeptAndDroppedBeamsComeBackAsNaN) {
+  simulation::Scene scene = test::wallScene(4.0);
+  test::addPerson(scene, 1.0, 5 * kDeg);
+  const PolarScan scan = simulation::castScan(scene, simulation::Pose2{}, simulation::RangeSensor{});
+  pcl::PointCloud<pcl::PointXYZI>::Ptr in(new pcl::PointCloud<pcl::PointXYZI>);
+  fromPolarScan(scan, *in);
+  for (std::size_t k = 0; k < in->size(); ++k) (*in)[k].intensity = static_cast<float>(k);
+  pcl::PointCloud<pcl::PointXYZI>::Ptr dropped(new pcl::PointCloud<pcl::PointXYZI>);
+  for (const auto& p : *in) if (std::isfinite(p.x)) dropped->push_back(p);  // as laser_geometry does
+  ScanRestoration<pcl::PointXYZI> f;
+  f.setScanGeometry(scan.geometry);
+  f.setInputCloud(dropped);
+  pcl::PointCloud<pcl::PointXYZI> out;
+  f.filter(out);
+  ASSERT_EQ(out.size(), 181u);
+  EXPECT_EQ(out.width, 181u);
+  EXPECT_EQ(out.height, 1u);
+  EXPECT_FALSE(out.is_dense);
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    EXPECT_EQ(std::isfinite(out[k].x), std::isfinite(scan.ranges[k]));
+    if (std::isfinite(out[k].x)) {
+      EXPECT_EQ(out[k].intensity, static_cast<float>(k));
+    }
+  }
+}
+
+TEST(ScanRestorationInterface, DefaultsAreThePapers) {
+  ScanRestoration<pcl::PointXYZRGB> f;
+  EXPECT_EQ(f.getInterpolation(), Interpolation::kLinear);
+  EXPECT_EQ(f.getSegmentation(), SegmentationMethod::kAdaptiveBreakpoint);
+  EXPECT_DOUBLE_EQ(f.getBreakpointAngle(), 10 * kDeg);
+  EXPECT_DOUBLE_EQ(f.getRangeNoise(), 0.01);
+  EXPECT_DOUBLE_EQ(f.getBreakpointDistance(), 0.1);
+  EXPECT_DOUBLE_EQ(f.getMinTargetFraction(), 0.035);
+  EXPECT_DOUBLE_EQ(f.getMaxTargetFraction(), 0.062);
+  EXPECT_DOUBLE_EQ(f.getGradientThreshold(), 30 * kDeg);
+  EXPECT_DOUBLE_EQ(f.getLengthTolerance(), 0.01);
+  EXPECT_TRUE(f.getResampleToBearingGrid());
+}
+
+TEST(ScanRestorationInterface, ParametersOutOfRangeAreReported) {
+  simulation::Scene scene = test::wallScene(4.0);
+  const PolarScan scan = simulation::castScan(scene, simulation::Pose2{}, simulation::RangeSensor{});
+  ScanRestoration<pcl::PointXYZ> f;
+  f.setGradientThreshold(0.0);
+  EXPECT_THROW(restore(f, scan), std::invalid_argument);
+  f.setGradientThreshold(30 * kDeg);
+  f.setTargetSizeBounds(0.1, 0.05);
+  EXPECT_THROW(restore(f, scan), std::invalid_argument);
+  ScanGeometry bad;
+  EXPECT_THROW(f.setScanGeometry(bad), ScanModelError);
+}
+
+TEST(ScanRestorationInterface, WorksThroughAPclFilterPointer) {
+  simulation::Scene scene = test::wallScene(4.0);
+  test::addPerson(scene, 1.0, 5 * kDeg);
+  const PolarScan scan = simulation::castScan(scene, simulation::Pose2{}, simulation::RangeSensor{});
+  auto restoration = std::make_shared<ScanRestoration<pcl::PointXYZ>>();
+  restoration->setInterpolation(parseInterpolation("cartesian"));
+  pcl::Filter<pcl::PointXYZ>::Ptr filter = restoration;
+  filter->setInputCloud(cloudOf(scan));
+  Cloud::Ptr out(new Cloud);
+  filter->filter(*out);
+  EXPECT_EQ(out->size(), 181u);
+  EXPECT_LE(maxWallDistance(*out, 4.0), 0.03);
+  EXPECT_FALSE(restoration->getDiagnostics().runs.empty());
+}
+
+}  // namespace
+}  // namespace polarscan
