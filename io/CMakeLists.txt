@@ -13,3 +13,8 @@ if(POLARSCAN_WITH_ROSBAG)
   target_link_libraries(polarscan_io_rosbag PRIVATE
     rosbag_storage roscpp_serialization rostime cpp_common console_bridge)
 endif()
+
+# Developer tool that extracted data/mit-csail/pairs (not installed).
+add_executable(polarscan_extract_pairs tools/extract_relation_pairs.cpp)
+target_link_libraries(polarscan_extract_pairs PRIVATE polarscan::io polarscan::simulation)
+target_compile_options(polarscan_extract_pairs PRIVATE ${POLARSCAN_WARNINGS})

@@ -86,7 +86,7 @@ void readRanges(const Fields& f, std::size_t first, std::size_t n, const CarmenL
   ranges.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     const float r = static_cast<float>(f.number(first + k, "range"));
-    bool no_return = !std::isfinite(r) || r < options.min_range || r >= options.max_range || r >= scanner_max;
+    bool no_return = !std::isfinite(r) || r <= 0.0f || r < options.min_range || r >= options.max_range || r >= scanner_max;
     for (float code : options.no_return_values) no_return = no_return || std::abs(r - code) <= 5e-4f;
     ranges[k] = no_return ? std::numeric_limits<float>::quiet_NaN() : r;
   }
@@ -100,6 +100,17 @@ void requireRanges(const Fields& f, std::size_t first, std::size_t n, std::size_
          "), got " + (got >= 0 ? std::to_string(got) + " ranges" : "only " + std::to_string(f.size()) + " fields"));
 }
 
+/** \brief Reads `KEY n r1..rn` followed by `trailing` fields; \return the index of the first trailing field. */
+std::size_t readCountedRanges(const Fields& f, std::size_t trailing, const std::string& layout,
+                              const CarmenLogOptions& options, std::vector<float>& ranges) {
+  if (f.size() < 2) f.fail("expected the number of readings");
+  const std::size_t n = f.count(1, "num_readings");
+  if (n < 2) f.fail("expected at least 2 readings, got " + std::to_string(n));
+  requireRanges(f, 2, n, trailing, layout);
+  readRanges(f, 2, n, options, std::numeric_limits<float>::infinity(), ranges);
+  return 2 + n;
+}
+
 void setFlaserScan(CarmenRecord& r, const CarmenLogOptions& options) {
   const ScanGeometry g = flaserGeometry(r.scan.ranges.size());
   r.scan.angle_min = g.angle_min;
@@ -110,12 +121,8 @@ void setFlaserScan(CarmenRecord& r, const CarmenLogOptions& options) {
 }
 
 void parseFlaser(const Fields& f, CarmenRecord& r, const CarmenLogOptions& options) {
-  if (f.size() < 2) f.fail("expected the number of readings after FLASER");
-  const std::size_t n = f.count(1, "num_readings");
-  if (n < 2) f.fail("expected at least 2 readings, got " + std::to_string(n));
-  requireRanges(f, 2, n, 9, "x y theta odom_x odom_y odom_theta ipc_timestamp ipc_hostname logger_timestamp");
-  readRanges(f, 2, n, options, std::numeric_limits<float>::infinity(), r.scan.ranges);
-  const std::size_t t = 2 + n;
+  const std::size_t t = readCountedRanges(
+      f, 9, "x y theta odom_x odom_y odom_theta ipc_timestamp ipc_hostname logger_timestamp", options, r.scan.ranges);
   r.laser = f.pose(t, "laser pose");
   r.odom = f.pose(t + 3, "odometry pose");
   r.timestamp = f.number(t + 6, "ipc_timestamp");
@@ -125,12 +132,7 @@ void parseFlaser(const Fields& f, CarmenRecord& r, const CarmenLogOptions& optio
 }
 
 void parseLaserReading(const Fields& f, CarmenRecord& r, const CarmenLogOptions& options) {
-  if (f.size() < 2) f.fail("expected the number of readings after LASER_READING");
-  const std::size_t n = f.count(1, "num_readings");
-  if (n < 2) f.fail("expected at least 2 readings, got " + std::to_string(n));
-  requireRanges(f, 2, n, 4, "x y theta timestamp");
-  readRanges(f, 2, n, options, std::numeric_limits<float>::infinity(), r.scan.ranges);
-  const std::size_t t = 2 + n;
+  const std::size_t t = readCountedRanges(f, 4, "x y theta timestamp", options, r.scan.ranges);
   r.laser = r.odom = f.pose(t, "pose");
   r.timestamp = r.logger_timestamp = f.number(t + 3, "timestamp");
   r.host.clear();
@@ -167,13 +169,19 @@ void parseRobotLaser1(const Fields& f, CarmenRecord& r, const CarmenLogOptions& 
 }
 
 void parseOdom(const Fields& f, CarmenRecord& r) {
+  r.scan = LaserScan();
+  if (f.size() == 5) {  // GMapping .gfs output: ODOM x y theta timestamp
+    r.odom = r.laser = f.pose(1, "pose");
+    r.timestamp = r.logger_timestamp = f.number(4, "timestamp");
+    r.host.clear();
+    return;
+  }
   f.requireSize(10, "x y theta tv rv accel ipc_timestamp ipc_hostname logger_timestamp");
   r.odom = r.laser = f.pose(1, "pose");
   for (std::size_t i = 4; i < 7; ++i) f.number(i, i == 4 ? "tv" : i == 5 ? "rv" : "accel");
   r.timestamp = f.number(7, "ipc_timestamp");
   r.host = f[8];
   r.logger_timestamp = f.number(9, "logger_timestamp");
-  r.scan = LaserScan();
 }
 
 }  // namespace
@@ -257,16 +265,12 @@ CarmenLogReader& CarmenLogReader::operator=(CarmenLogReader&&) noexcept = defaul
 
 bool CarmenLogReader::next(CarmenRecord& record) {
   Impl& d = *impl_;
-  try {
-    while (std::getline(d.in, d.text)) {
-      ++d.line;
-      if (parseCarmenLine(d.text, record, d.options, d.path, d.line)) return true;
-    }
-  } catch (const boost::iostreams::gzip_error& e) {
-    throw FormatError(d.path, d.line + 1, std::string("corrupt gzip data (") + e.what() + ")");
-  } catch (const std::ios_base::failure& e) {
-    throw FormatError(d.path, d.line + 1, std::string("read error (") + e.what() + ")");
+  while (std::getline(d.in, d.text)) {
+    ++d.line;
+    if (parseCarmenLine(d.text, record, d.options, d.path, d.line)) return true;
   }
+  // The gzip filter reports a truncated or corrupt stream by setting badbit, not by an exception.
+  if (d.in.bad()) throw FormatError(d.path, d.line + 1, "read error: truncated or corrupt gzip data");
   return false;
 }
 

@@ -1,8 +1,11 @@
 #include <polarscan/io/scan_pcd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <set>
+#include <vector>
 #include <sstream>
 
 #include <pcl/point_types.h>
@@ -49,19 +52,65 @@ ScanGeometry parseGeometryLine(const std::string& path, std::size_t line, const 
   }
   return g;
 }
+std::vector<std::string> words(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> out;
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+/** \brief PCL's ASCII reader takes "abc" for a number without complaint: check every value of the body. */
+void requireNumericBody(std::istream& in, const std::string& path, std::size_t first_line,
+                        const std::vector<std::string>& fields) {
+  std::string text;
+  for (std::size_t line = first_line; std::getline(in, text); ++line) {
+    const std::vector<std::string> values = words(text);
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      char* end = nullptr;
+      std::strtod(values[k].c_str(), &end);
+      if (*end != '\0')
+        throw FormatError(path, line, "value " + std::to_string(k + 1) +
+                                          (fields.size() == values.size() ? " (" + fields[k] + ")" : std::string()) +
+                                          ": expected a number, got '" + values[k] + "'");
+    }
+  }
+}
+
 }  // namespace
 
 std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FormatError(path, 0, "cannot open file");
   if (in.peek() == std::ifstream::traits_type::eof()) throw FormatError(path, 0, "file is empty");
+  // PCL 1.13's reader crashes on some files without a header, so the header is checked here first.
+  static const std::set<std::string> keywords{"VERSION", "FIELDS", "COLUMNS", "SIZE", "TYPE",  "COUNT",
+                                              "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+  std::set<std::string> seen;
+  std::optional<ScanGeometry> geometry;
+  std::vector<std::string> fields, data;
   std::string text;
-  for (std::size_t line = 1; std::getline(in, text); ++line) {
+  std::size_t line = 1;
+  for (; std::getline(in, text); ++line) {
     if (!text.empty() && text.back() == '\r') text.pop_back();
-    if (text.rfind(kTag, 0) == 0) return parseGeometryLine(path, line, text);
-    if (text.rfind("DATA", 0) == 0) break;  // end of the header
+    if (text.rfind(kTag, 0) == 0) geometry = parseGeometryLine(path, line, text);
+    const std::size_t start = text.find_first_not_of(" \t");
+    if (start == std::string::npos || text[start] == '#') continue;
+    const std::string key = text.substr(start, text.find_first_of(" \t", start) - start);
+    if (!keywords.count(key))
+      throw FormatError(path, line, "not a PCD file: expected a header keyword (VERSION FIELDS SIZE TYPE COUNT WIDTH "
+                                    "HEIGHT VIEWPOINT POINTS DATA), got '" + text.substr(0, 60) + "'");
+    seen.insert(key);
+    if (key == "FIELDS" || key == "COLUMNS") fields = words(text.substr(start + key.size()));
+    if (key == "DATA") {  // end of the header
+      data = words(text.substr(start + key.size()));
+      break;
+    }
   }
-  return std::nullopt;
+  for (const char* required : {"FIELDS", "SIZE", "TYPE", "WIDTH", "POINTS", "DATA"})
+    if (!seen.count(required))
+      throw FormatError(path, 0, std::string("not a PCD file: its header has no ") + required + " line");
+  if (data.size() == 1 && data[0] == "ascii") requireNumericBody(in, path, line + 1, fields);
+  return geometry;
 }
 
 void insertScanPCDGeometry(const std::string& path, const ScanGeometry& geometry) {

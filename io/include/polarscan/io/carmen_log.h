@@ -23,7 +23,7 @@ struct Pose2D {
 enum class CarmenMessage {
   kFlaser,       ///< `FLASER n r1..rn x y theta odom_x odom_y odom_theta ipc host logger`
   kRobotLaser1,  ///< `ROBOTLASER1 type start fov res max acc rem n r1..rn m e1..em laser(3) robot(3) tv rv fwd side turn ipc host logger`
-  kOdom,         ///< `ODOM x y theta tv rv accel ipc host logger`
+  kOdom,         ///< `ODOM x y theta tv rv accel ipc host logger`, or in GMapping .gfs output `ODOM x y theta timestamp`
   kLaserReading  ///< GMapping .gfs output: `LASER_READING n r1..rn x y theta timestamp` (pose = GMapping's pose)
 };
 
@@ -61,7 +61,7 @@ struct CarmenLogOptions {
   /** \brief Readings at or above this are no return [m]; default +inf (none), range > 0. Also the
     * range_max of the records' LaserScan. */
   float max_range = std::numeric_limits<float>::infinity();
-  /** \brief Readings below this are no return [m]; default 0 (so 0 and negative readings are), range >= 0. */
+  /** \brief Readings below this are no return [m]; default 0, range >= 0. Readings <= 0 never are returns. */
   float min_range = 0.0f;
 };
 

@@ -34,8 +34,8 @@ void saveScanPCD(const std::string& path, const pcl::PointCloud<PointT>& cloud, 
   * has beam_count == cloud.size(). The geometry comes from the `# polarscan` header line when present,
   * otherwise it is inferred from the points (inferScanGeometry); a cloud whose invalid beams were
   * dropped is expanded onto the inferred grid.
-  * \throws FormatError naming the file when it is missing, empty, not a PCD file, has a malformed
-  *         `# polarscan` line, has more points than that line's beams, or its points do not fit the scan
+  * \throws FormatError naming the file (and line) when it is missing, empty, not a PCD file, truncated,
+  *         has a non-numeric ASCII value, has a malformed `# polarscan` line, has more points than that line's beams, or its points do not fit the scan
   *         model (too few valid points to infer a grid, bearings off the grid or out of order).
   */
 template <typename PointT>

@@ -60,8 +60,13 @@ void saveScanPCD(const std::string& path, const pcl::PointCloud<PointT>& cloud, 
     detail::placeOnBeams(cloud, geometry, per_beam);
   }
   pcl::PCDWriter writer;
-  // 9 significant digits make every float read back bit-identically.
-  const int rc = binary ? writer.writeBinary(path, per_beam) : writer.writeASCII(path, per_beam, 9);
+  int rc = -1;
+  try {
+    // 9 significant digits make every float read back bit-identically.
+    rc = binary ? writer.writeBinary(path, per_beam) : writer.writeASCII(path, per_beam, 9);
+  } catch (const pcl::IOException& e) {
+    throw FormatError(path, 0, std::string("cannot write PCD file (") + e.detailedMessage() + ")");
+  }
   if (rc != 0) throw FormatError(path, 0, "cannot write PCD file");
   detail::insertScanPCDGeometry(path, geometry);
 }
@@ -70,7 +75,13 @@ template <typename PointT>
 ScanGeometry loadScanPCD(const std::string& path, pcl::PointCloud<PointT>& cloud) {
   const std::optional<ScanGeometry> stored = detail::readScanPCDGeometry(path);
   pcl::PointCloud<PointT> raw;
-  if (pcl::io::loadPCDFile(path, raw) != 0) throw FormatError(path, 0, "not a readable PCD file (PCL's reader failed)");
+  int rc = -1;
+  try {
+    rc = pcl::io::loadPCDFile(path, raw);
+  } catch (const pcl::IOException& e) {
+    throw FormatError(path, 0, std::string("not a readable PCD file (") + e.detailedMessage() + ")");
+  }
+  if (rc != 0) throw FormatError(path, 0, "not a readable PCD file (PCL's reader failed)");
   try {
     const ScanGeometry geometry = stored ? *stored : inferScanGeometry(raw);
     if (raw.size() > geometry.beam_count)

@@ -1,0 +1,67 @@
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include <polarscan/io/rosbag_scans.h>
+
+#include "io_test_util.h"
+
+using namespace polarscan;
+
+namespace {
+std::string demoBag() { return polarscan_io_test::sharedData("leg_tracker_people/demo_stationary_simple_environment.bag"); }
+}  // namespace
+
+TEST(RosbagScans, StreamsTheLaserScansOfATopic) {
+  const std::string bag = demoBag();
+  if (bag.empty()) GTEST_SKIP() << "shared data ../shared/data/leg_tracker_people absent";
+  EXPECT_EQ(io::laserScanTopics(bag), std::vector<std::string>{"/scan"});
+  io::RosbagScanReader reader(bag, "/scan");
+  EXPECT_EQ(reader.size(), 1265u);
+  io::LaserScan scan;
+  std::size_t count = 0, finite = 0, no_return = 0;
+  double previous = -1.0;
+  while (reader.next(scan)) {
+    ++count;
+    ASSERT_EQ(scan.ranges.size(), 512u);
+    EXPECT_NEAR(scan.angle_increment * 180 / M_PI, 0.3516, 1e-3);
+    EXPECT_NEAR((scan.ranges.size() - 1) * scan.angle_increment * 180 / M_PI, 179.65, 0.05);
+    EXPECT_NEAR(scan.range_min, 0.02, 1e-6);
+    EXPECT_NEAR(scan.range_max, 5.6, 1e-6);
+    EXPECT_GE(scan.timestamp, previous);
+    previous = scan.timestamp;
+    for (float r : scan.ranges) (scan.isReturn(r) ? finite : no_return) += 1;
+  }
+  EXPECT_EQ(count, 1265u);
+  EXPECT_GT(finite, 0u);
+  EXPECT_GT(no_return, 0u);  // inf marks no return in this bag
+  EXPECT_EQ(io::toPolarScan(scan).validCount(), [&] {
+    std::size_t n = 0;
+    for (float r : scan.ranges) n += scan.isReturn(r);
+    return n;
+  }());
+}
+
+TEST(RosbagScans, MissingTopicListsTheLaserScanTopics) {
+  const std::string bag = demoBag();
+  if (bag.empty()) GTEST_SKIP() << "shared data ../shared/data/leg_tracker_people absent";
+  try {
+    io::RosbagScanReader reader(bag, "/front_scan");
+    FAIL() << "expected FormatError";
+  } catch (const io::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("topic '/front_scan'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("LaserScan topics: /scan"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RosbagScans, MissingOrInvalidFileIsAFormatError) {
+  EXPECT_THROW(io::RosbagScanReader("/nonexistent.bag", "/scan"), io::FormatError);
+  polarscan_io_test::TempFile junk(".bag");
+  junk.write("not a bag\n");
+  try {
+    io::RosbagScanReader reader(junk.path(), "/scan");
+    FAIL() << "expected FormatError";
+  } catch (const io::FormatError& e) {
+    EXPECT_EQ(e.file(), junk.path());
+  }
+}

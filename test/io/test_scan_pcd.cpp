@@ -1,0 +1,226 @@
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_types.h>
+
+#include <polarscan/common/scan_cloud.h>
+#include <polarscan/io/scan_pcd.h>
+
+#include "io_test_util.h"
+
+using namespace polarscan;
+using polarscan_io_test::roomScan;
+using polarscan_io_test::TempFile;
+
+namespace {
+
+/** \brief Point-by-point bit equality of x, y, z (NaN placeholders must stay NaN at the same beam). */
+template <typename PointT>
+void expectSamePoints(const pcl::PointCloud<PointT>& a, const pcl::PointCloud<PointT>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(std::isnan(a[i].x), std::isnan(b[i].x)) << "beam " << i;
+    if (!std::isnan(a[i].x)) {
+      EXPECT_EQ(a[i].x, b[i].x) << "beam " << i;
+      EXPECT_EQ(a[i].y, b[i].y) << "beam " << i;
+      EXPECT_EQ(a[i].z, b[i].z) << "beam " << i;
+    }
+  }
+}
+
+/** \brief The cloud a ROS-style tool would write: invalid beams dropped. */
+pcl::PointCloud<pcl::PointXYZ> withoutPlaceholders(const pcl::PointCloud<pcl::PointXYZ>& full) {
+  pcl::PointCloud<pcl::PointXYZ> dropped;
+  for (const auto& p : full)
+    if (std::isfinite(p.x)) dropped.push_back(p);
+  return dropped;
+}
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+template <typename PointT>
+void roundTrip(bool binary) {
+  const PolarScan scan = roomScan(361, M_PI);
+  ASSERT_LT(scan.validCount(), scan.ranges.size());  // the scan has no-return beams
+  pcl::PointCloud<PointT> cloud, back;
+  fromPolarScan(scan, cloud);
+  TempFile file(".pcd");
+  io::saveScanPCD(file.path(), cloud, scan.geometry, binary);
+  const ScanGeometry g = io::loadScanPCD(file.path(), back);
+  EXPECT_EQ(g.beam_count, scan.geometry.beam_count);
+  EXPECT_EQ(g.angle_min, scan.geometry.angle_min);              // bit-identical, not just close
+  EXPECT_EQ(g.angle_increment, scan.geometry.angle_increment);
+  expectSamePoints(cloud, back);
+  EXPECT_EQ(back.width, 361u);
+  EXPECT_EQ(back.height, 1u);
+  EXPECT_FALSE(back.is_dense);
+}
+
+}  // namespace
+
+TEST(ScanPCD, AsciiRoundTripKeepsPlaceholdersAndGeometry) { roundTrip<pcl::PointXYZ>(false); }
+TEST(ScanPCD, BinaryRoundTripKeepsPlaceholdersAndGeometry) { roundTrip<pcl::PointXYZ>(true); }
+TEST(ScanPCD, RoundTripOfIntensityCloud) {
+  roundTrip<pcl::PointXYZI>(false);
+  roundTrip<pcl::PointXYZI>(true);
+}
+
+TEST(ScanPCD, IntensityTravelsWithThePoint) {
+  const PolarScan scan = roomScan();
+  pcl::PointCloud<pcl::PointXYZI> cloud, back;
+  fromPolarScan(scan, cloud);
+  for (std::size_t i = 0; i < cloud.size(); ++i) cloud[i].intensity = static_cast<float>(i) * 0.5f;
+  TempFile file(".pcd");
+  io::saveScanPCD(file.path(), cloud, scan.geometry, true);
+  io::loadScanPCD(file.path(), back);
+  ASSERT_EQ(back.size(), cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (std::isfinite(cloud[i].x)) {
+      EXPECT_EQ(back[i].intensity, cloud[i].intensity) << i;
+    }
+}
+
+TEST(ScanPCD, GeometryLineIsACommentPclReadsPast) {
+  for (bool binary : {false, true}) {
+    const PolarScan scan = roomScan();
+    pcl::PointCloud<pcl::PointXYZ> cloud, plain;
+    fromPolarScan(scan, cloud);
+    TempFile file(".pcd");
+    io::saveScanPCD(file.path(), cloud, scan.geometry, binary);
+    const std::string text = readAll(file.path());
+    const std::size_t second_line = text.find('\n') + 1;
+    EXPECT_EQ(text.compare(second_line, 22, "# polarscan angle_min="), 0) << text.substr(0, 200);
+    // PCL's own reader ignores the line and keeps every placeholder (the binary writer does not drop NaN).
+    ASSERT_EQ(pcl::io::loadPCDFile(file.path(), plain), 0);
+    expectSamePoints(cloud, plain);
+  }
+}
+
+TEST(ScanPCD, DroppedBeamCloudIsSavedOnItsBeams) {
+  const PolarScan scan = roomScan();
+  pcl::PointCloud<pcl::PointXYZ> full, back;
+  fromPolarScan(scan, full);
+  const pcl::PointCloud<pcl::PointXYZ> dropped = withoutPlaceholders(full);
+  ASSERT_LT(dropped.size(), full.size());
+  TempFile file(".pcd");
+  io::saveScanPCD(file.path(), dropped, scan.geometry);
+  EXPECT_EQ(io::loadScanPCD(file.path(), back), scan.geometry);
+  expectSamePoints(full, back);
+}
+
+TEST(ScanPCD, PcdWithoutGeometryLineGetsItInferred) {
+  const PolarScan scan = roomScan();
+  pcl::PointCloud<pcl::PointXYZ> full, back;
+  fromPolarScan(scan, full);
+  const pcl::PointCloud<pcl::PointXYZ> dropped = withoutPlaceholders(full);
+  TempFile per_beam(".pcd"), dense(".pcd");
+  ASSERT_EQ(pcl::io::savePCDFileASCII(per_beam.path(), full), 0);
+  ASSERT_EQ(pcl::io::savePCDFileBinary(dense.path(), dropped), 0);
+
+  ScanGeometry g = io::loadScanPCD(per_beam.path(), back);
+  EXPECT_EQ(g.beam_count, scan.geometry.beam_count);
+  EXPECT_NEAR(g.angle_min, scan.geometry.angle_min, 1e-6);
+  EXPECT_NEAR(g.angle_increment, scan.geometry.angle_increment, 1e-8);
+  EXPECT_EQ(back.size(), full.size());
+
+  // A dense cloud is expanded onto the inferred grid, which spans its first to last valid point.
+  g = io::loadScanPCD(dense.path(), back);
+  EXPECT_EQ(back.size(), g.beam_count);
+  EXPECT_NEAR(g.angle_increment, scan.geometry.angle_increment, 1e-7);
+  const long first = scan.geometry.beamIndex(g.angle_min);
+  ASSERT_GE(first, 0);
+  for (std::size_t i = 0; i < back.size(); ++i)
+    EXPECT_EQ(std::isnan(back[i].x), std::isnan(full[first + i].x)) << i;
+}
+
+TEST(ScanPCD, NanOnlyAndSinglePointScansNeedTheGeometryLine) {
+  const ScanGeometry geometry = ScanGeometry::centered(181, M_PI);
+  PolarScan scan{geometry, std::vector<float>(181, std::numeric_limits<float>::quiet_NaN())};
+  for (int valid : {0, 1}) {
+    if (valid) scan.ranges[90] = 2.5f;
+    pcl::PointCloud<pcl::PointXYZ> cloud, back;
+    fromPolarScan(scan, cloud);
+    TempFile ours(".pcd"), theirs(".pcd");
+    io::saveScanPCD(ours.path(), cloud, geometry);
+    EXPECT_EQ(io::loadScanPCD(ours.path(), back), geometry);
+    expectSamePoints(cloud, back);
+    // Without the line there is nothing to infer a grid from: a clear error naming the file.
+    ASSERT_EQ(pcl::io::savePCDFileASCII(theirs.path(), cloud), 0);
+    try {
+      io::loadScanPCD(theirs.path(), back);
+      ADD_FAILURE() << "expected FormatError for " << valid << " valid point(s)";
+    } catch (const io::FormatError& e) {
+      EXPECT_NE(std::string(e.what()).find(theirs.path()), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("valid points"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(ScanPCD, BadFilesGiveErrorsNamingFileAndProblem) {
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  const auto expectError = [&](const std::string& path, const std::string& needle) {
+    try {
+      io::loadScanPCD(path, cloud);
+      ADD_FAILURE() << "no error for " << path;
+    } catch (const io::FormatError& e) {
+      EXPECT_EQ(e.file(), path);
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  expectError("/nonexistent/scan.pcd", "cannot open");
+  TempFile empty(".pcd"), garbage(".pcd"), bad_line(".pcd"), too_many(".pcd");
+  empty.write("");
+  expectError(empty.path(), "empty");
+  garbage.write("this is not a point cloud\n");
+  expectError(garbage.path(), garbage.path() + ":1: not a PCD file: expected a header keyword");
+
+  const PolarScan scan = roomScan();
+  pcl::PointCloud<pcl::PointXYZ> good;
+  fromPolarScan(scan, good);
+  io::saveScanPCD(bad_line.path(), good, scan.geometry);
+  std::string text = readAll(bad_line.path());
+  const std::size_t at = text.find("angle_increment=");
+  bad_line.write(text.substr(0, at) + "angle_increment=x" + text.substr(text.find(' ', at)));
+  expectError(bad_line.path(), bad_line.path() + ":2: angle_increment is not a number");
+
+  io::saveScanPCD(too_many.path(), good, scan.geometry);
+  text = readAll(too_many.path());
+  const std::size_t beams = text.find("beams=");
+  TempFile truncated(".pcd"), non_numeric(".pcd"), truncated_binary(".pcd");
+  truncated.write(text.substr(0, text.size() / 2));
+  expectError(truncated.path(), "not a readable PCD file");
+  const std::size_t body = text.find("DATA ascii\n") + 11;
+  const std::size_t third_point = text.find('\n', text.find('\n', body) + 1) + 1;
+  non_numeric.write(text.substr(0, third_point) + "1.5 abc 0" + text.substr(text.find('\n', third_point)));
+  expectError(non_numeric.path(), ":15: value 2 (y): expected a number, got 'abc'");
+  io::saveScanPCD(truncated_binary.path(), good, scan.geometry, true);
+  const std::string bytes = readAll(truncated_binary.path());
+  truncated_binary.write(bytes.substr(0, bytes.size() - 100));
+  expectError(truncated_binary.path(), "not a readable PCD file");
+  too_many.write(text.substr(0, beams) + "beams=100" + text.substr(text.find('\n', beams)));
+  expectError(too_many.path(), "181 points for 100 beams");
+}
+
+TEST(ScanPCD, SaveRejectsInvalidGeometryAndOffGridPoints) {
+  const PolarScan scan = roomScan();
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  fromPolarScan(scan, cloud);
+  TempFile file(".pcd");
+  ScanGeometry bad = scan.geometry;
+  bad.angle_increment = 0.0;
+  EXPECT_THROW(io::saveScanPCD(file.path(), cloud, bad), ScanModelError);
+  pcl::PointCloud<pcl::PointXYZ> off_grid;
+  off_grid.push_back({1.0f, 0.0f, 0.0f});
+  off_grid.push_back({static_cast<float>(std::cos(0.3 * M_PI / 180)), static_cast<float>(std::sin(0.3 * M_PI / 180)), 0});
+  EXPECT_THROW(io::saveScanPCD(file.path(), off_grid, scan.geometry), ScanModelError);
+  EXPECT_THROW(io::saveScanPCD("/nonexistent/dir/x.pcd", cloud, scan.geometry), io::FormatError);
+}
