@@ -6,6 +6,7 @@
 #include <boost/iostreams/filter/gzip.hpp>
 #include <boost/iostreams/filtering_stream.hpp>
 #include <gtest/gtest.h>
+#include <pcl/point_types.h>
 
 #include <polarscan/io/carmen_log.h>
 
@@ -358,4 +359,24 @@ TEST(CarmenLogSharedData, ReadsGmappingGfsLaserReadings) {
   }
   EXPECT_EQ(readings, 406u);
   EXPECT_EQ(odom, 1988u);
+}
+
+TEST(CarmenLog, NanOnlyAndSinglePointScansKeepTheirBeams) {
+  for (int valid : {0, 1}) {
+    std::string line = "FLASER 181";
+    for (int i = 0; i < 181; ++i) line += (valid && i == 45) ? " 2.5" : " 81.91";
+    line += " 0 0 0 0 0 0 7 h 7";
+    io::CarmenRecord r;
+    ASSERT_TRUE(io::parseCarmenLine(line, r));
+    ASSERT_EQ(r.scan.ranges.size(), 181u);
+    const PolarScan polar = io::toPolarScan(r.scan);
+    EXPECT_EQ(polar.validCount(), static_cast<std::size_t>(valid));
+    pcl::PointCloud<pcl::PointXYZ> cloud;
+    io::toPointCloud(r.scan, cloud);
+    ASSERT_EQ(cloud.size(), 181u);
+    if (valid) {
+      EXPECT_NEAR(cloud[45].x, 2.5 * std::cos(-45 * kDeg), 1e-6);
+      EXPECT_NEAR(cloud[45].y, 2.5 * std::sin(-45 * kDeg), 1e-6);
+    }
+  }
 }
