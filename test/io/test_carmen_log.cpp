@@ -9,6 +9,7 @@
 #include <pcl/point_types.h>
 
 #include <polarscan/io/carmen_log.h>
+#include <polarscan/io/keyframes.h>
 
 #include "io_test_util.h"
 
@@ -379,4 +380,46 @@ TEST(CarmenLog, NanOnlyAndSinglePointScansKeepTheirBeams) {
       EXPECT_NEAR(cloud[45].y, 2.5 * std::sin(-45 * kDeg), 1e-6);
     }
   }
+}
+
+TEST(Keyframes, PairEachKeyframeWithTheOdometryBeforeIt) {
+  // Independent reading of the extract: the last ODOM pose before each FLASER line.
+  std::vector<io::Pose2D> expected_odometry;
+  {
+    io::CarmenLogReader reader(kKeyframes);
+    io::Pose2D last;
+    for (io::CarmenRecord r; reader.next(r);) {
+      if (r.type == io::CarmenMessage::kOdom) last = r.odom;
+      if (r.type == io::CarmenMessage::kFlaser) expected_odometry.push_back(last);
+    }
+  }
+  ASSERT_EQ(expected_odometry.size(), 20u);
+  io::KeyframeReader reader(kKeyframes);
+  io::Keyframe k;
+  std::size_t n = 0;
+  while (reader.next(k)) {
+    ASSERT_LT(n, expected_odometry.size());
+    EXPECT_TRUE(k.has_odometry);
+    EXPECT_EQ(k.scan.type, io::CarmenMessage::kFlaser);
+    EXPECT_EQ(k.corrected.x, k.scan.laser.x);
+    EXPECT_EQ(k.corrected.theta, k.scan.laser.theta);
+    EXPECT_EQ(k.odometry.x, expected_odometry[n].x);
+    EXPECT_EQ(k.odometry.y, expected_odometry[n].y);
+    EXPECT_EQ(k.odometry.theta, expected_odometry[n].theta);
+    ++n;
+  }
+  EXPECT_EQ(n, 20u);
+  // The second keyframe of the file: corrected 0.348 0.217 1.34445, last odometry 0.388 0.266 1.24445.
+  TempFile first_two(".log");
+  first_two.write("FLASER 3 1 2 3 0.1 0.2 0.3 0.1 0.2 0.3 1 h 1\nODOM 0.388 0.266 1.24445 0 0 0 2 h 2\n"
+                  "FLASER 3 1 2 3 0.348 0.217 1.34445 0.348 0.217 1.34445 2 h 2\n");
+  io::KeyframeReader small(first_two.path());
+  ASSERT_TRUE(small.next(k));
+  EXPECT_FALSE(k.has_odometry);
+  EXPECT_EQ(k.odometry.x, 0.1);
+  ASSERT_TRUE(small.next(k));
+  EXPECT_TRUE(k.has_odometry);
+  EXPECT_EQ(k.odometry.theta, 1.24445);
+  EXPECT_EQ(k.corrected.theta, 1.34445);
+  EXPECT_FALSE(small.next(k));
 }
