@@ -130,6 +130,10 @@ RunRestoration restoreRun(const RunContext& c, std::size_t is, std::size_t ie, I
                                                                   : nearestCurvature(g_left, g_right, j, is, ie);
   }
   result.closure_error = reconstructChain(c.points[left], c.points[right], scratch.data(), l, out);
+  if (result.closure_error > c.max_chain_closure * (c.points[right] - c.points[left]).norm()) {
+    result.used = Interpolation::kCartesian;
+    for (std::size_t j = is; j <= ie; ++j) out[j - is] = cartesianLinear(c.points[left], c.points[right], j, is, ie);
+  }
   return result;
 }
 

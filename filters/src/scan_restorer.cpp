@@ -12,6 +12,9 @@ void RestorationParameters::validate(double angle_increment) const {
     throw std::invalid_argument("restoration length tolerance U = " + std::to_string(length_tolerance) +
                                 " m must be > 0");
   targets.validate();
+  if (!(max_chain_closure > 0.0))
+    throw std::invalid_argument("restoration max chain closure = " + std::to_string(max_chain_closure) +
+                                " (fraction of d) must be > 0");
 }
 
 ScanRestorer::ScanRestorer(const RestorationParameters& parameters) : parameters_(parameters) {}
@@ -69,7 +72,7 @@ void ScanRestorer::markTargets(std::size_t beam_count) {
 
 void ScanRestorer::restoreRuns() {
   const RunContext context{points_, diagnostics_.curvature, diagnostics_.segmentation, is_target_,
-                           parameters_.length_tolerance};
+                           parameters_.length_tolerance, parameters_.max_chain_closure};
   for (RestorationRun& run : diagnostics_.runs) {
     if (run.outcome != RunOutcome::kRestored) continue;
     run.restoration =

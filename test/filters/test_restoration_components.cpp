@@ -325,7 +325,7 @@ TEST(Interpolation, PolynomialFallsBackToLinearWithoutTwoNeighboursEachSide) {
   CurvatureFunction c;
   computeCurvatureFunction(p, s, 0.01, c);
   const std::vector<std::uint8_t> target{0, 1, 1, 1, 0, 0};
-  const RunContext context{p, c, s, target, 0.01};
+  const RunContext context{p, c, s, target, 0.01, 0.5};
   std::vector<double> scratch;
   Eigen::Vector2d out[3];
   const RunRestoration r = restoreRun(context, 1, 3, Interpolation::kPolynomial, scratch, out);
@@ -344,7 +344,7 @@ TEST(Interpolation, PolynomialFollowsACubicCurvatureFunction) {
   CurvatureFunction c;
   computeCurvatureFunction(p, s, 0.01, c);
   const std::vector<std::uint8_t> target{0, 0, 0, 1, 1, 1, 0, 0, 0};
-  const RunContext context{p, c, s, target, 0.01};
+  const RunContext context{p, c, s, target, 0.01, 0.5};
   std::vector<double> scratch;
   Eigen::Vector2d out[3];
   const RunRestoration r = restoreRun(context, 3, 5, Interpolation::kPolynomial, scratch, out);
@@ -353,6 +353,27 @@ TEST(Interpolation, PolynomialFollowsACubicCurvatureFunction) {
     EXPECT_NEAR(out[k].x(), 1.0, 1e-9);
     EXPECT_NEAR(out[k].y(), 0.1 * (k + 3), 1e-9);
   }
+}
+
+TEST(Interpolation, ChainFromTwoDifferentSurfacesFallsBackToCartesian) {
+  // Left surface runs along +x to (2, 0); the right one leaves (3, 0) at ~153 deg: the linear chain
+  // from 0 to 153 deg curls up and misses (3, 0) by more than d / 2.
+  const ScanPoints p{{0, 0}, {1, 0}, {2, 0}, {2.3, 0.2}, {2.6, 0.2}, {3, 0}, {2, 0.5}, {1, 1}};
+  ScanSegmentation s;
+  s.segments = {{0, 2}, {3, 4}, {5, 7}};
+  s.breakpoint.assign(p.size(), 0);
+  s.segment_index = {0, 0, 0, 1, 1, 2, 2, 2};
+  CurvatureFunction c;
+  computeCurvatureFunction(p, s, 0.01, c);
+  const std::vector<std::uint8_t> target{0, 0, 0, 1, 1, 0, 0, 0};
+  const RunContext context{p, c, s, target, 0.01, 0.5};
+  std::vector<double> scratch;
+  Eigen::Vector2d out[2];
+  const RunRestoration r = restoreRun(context, 3, 4, Interpolation::kLinear, scratch, out);
+  EXPECT_GT(r.closure_error, 0.5);
+  EXPECT_EQ(r.used, Interpolation::kCartesian);
+  EXPECT_NEAR(out[0].x(), 2.0 + 1.0 / 3.0, 1e-12);
+  EXPECT_NEAR(out[1].y(), 0.0, 1e-12);
 }
 
 // --- Bearing resampling ----------------------------------------------------------------------------------

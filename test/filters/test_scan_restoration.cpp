@@ -404,6 +404,7 @@ TEST(ScanRestorationInterface, DefaultsAreThePapers) {
   EXPECT_DOUBLE_EQ(f.getMaxTargetFraction(), 0.062);
   EXPECT_DOUBLE_EQ(f.getGradientThreshold(), 30 * kDeg);
   EXPECT_DOUBLE_EQ(f.getLengthTolerance(), 0.01);
+  EXPECT_DOUBLE_EQ(f.getMaxChainClosure(), 0.5);
   EXPECT_TRUE(f.getResampleToBearingGrid());
 }
 

@@ -64,13 +64,18 @@ struct RunContext {
   const std::vector<std::uint8_t>& is_target;
   /** \brief U of Eq. (10) [m], for backwardCurvature. */
   double length_tolerance;
+  /** \brief Largest closure error of a chain, as a fraction of d (Eq. 16), before it is replaced by
+    * kCartesian: a chain that misses ie+1 by much was built from curvature values of two different
+    * surfaces (a person in front of a corner or a pillar), and closing it would bow it far off both. */
+  double max_chain_closure;
 };
 
 /** \brief Result of restoring one run of targets. */
 struct RunRestoration {
   /** \brief The interpolation actually used: kPolynomial falls back to kLinear without two usable
     * neighbours on each side (same segment as the anchor, returns, not targets); the curvature methods
-    * fall back to kCartesian when an anchor has no curvature value (a one-point segment). */
+    * fall back to kCartesian when an anchor has no curvature value (a one-point segment) or the chain's
+    * closure error exceeds max_chain_closure * d. */
   Interpolation used = Interpolation::kLinear;
   /** \brief Distance of the chain's virtual end from point ie+1 before closing (see reconstructChain)
     * [m]; 0 for kCartesian. */

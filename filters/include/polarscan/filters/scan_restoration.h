@@ -68,6 +68,11 @@ class ScanRestoration : public pcl::Filter<PointT> {
   void setGradientThreshold(double p) { parameters().targets.gradient_threshold = p; }
   double getGradientThreshold() const { return parameters().targets.gradient_threshold; }
 
+  /** \brief Largest closure error of a curvature chain before the Cartesian interpolation replaces it
+    * [fraction of the anchor distance d]; default 0.5; range > 0. */
+  void setMaxChainClosure(double fraction) { parameters().max_chain_closure = fraction; }
+  double getMaxChainClosure() const { return parameters().max_chain_closure; }
+
   /** \brief Put restored beams back on their own bearings (see ScanRestorer); default true. Keep it on
     * when the output feeds PolarScanMatching, which reads ranges on a regular bearing grid. */
   void setResampleToBearingGrid(bool resample) { parameters().resample_to_bearing_grid = resample; }

@@ -16,6 +16,9 @@ struct RestorationParameters {
   double length_tolerance = 0.01;
   /** \brief Section 3.3. */
   TargetParameters targets;
+  /** \brief Largest closure error of a curvature chain before it is replaced by the Cartesian
+    * interpolation [fraction of d, Eq. (16)]; default 0.5; range > 0 (infinity: never). See RunContext. */
+  double max_chain_closure = 0.5;
   /** \brief Section 3.4; default kLinear (the method of the paper's Figure 14). */
   Interpolation interpolation = Interpolation::kLinear;
   /** \brief Re-express restored points on the scan's own bearings; default true (see ScanRestorer). */
