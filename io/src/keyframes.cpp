@@ -1,7 +1,18 @@
 #include <polarscan/io/keyframes.h>
 
+#include <cmath>
+
 namespace polarscan {
 namespace io {
+
+namespace {
+/** \brief `to` expressed in the frame of `from`, heading wrapped to (-pi, pi]. */
+Pose2D seenFrom(const Pose2D& from, const Pose2D& to) {
+  const double c = std::cos(from.theta), s = std::sin(from.theta);
+  const double dx = to.x - from.x, dy = to.y - from.y;
+  return {c * dx + s * dy, -s * dx + c * dy, std::remainder(to.theta - from.theta, 2.0 * M_PI)};
+}
+}  // namespace
 
 KeyframeReader::KeyframeReader(const std::string& path, const CarmenLogOptions& options) : reader_(path, options) {}
 
@@ -15,6 +26,10 @@ bool KeyframeReader::next(Keyframe& keyframe) {
       keyframe.corrected = record_.laser;
       keyframe.odometry = has_odometry_ ? last_odometry_ : record_.laser;
       keyframe.has_odometry = has_odometry_;
+      keyframe.odometry_delta =
+          has_previous_ && has_odometry_ ? seenFrom(previous_corrected_, last_odometry_) : Pose2D();
+      previous_corrected_ = keyframe.corrected;
+      has_previous_ = true;
       return true;
     }
   }

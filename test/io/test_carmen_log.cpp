@@ -409,17 +409,22 @@ TEST(Keyframes, PairEachKeyframeWithTheOdometryBeforeIt) {
     ++n;
   }
   EXPECT_EQ(n, 20u);
-  // The second keyframe of the file: corrected 0.348 0.217 1.34445, last odometry 0.388 0.266 1.24445.
-  TempFile first_two(".log");
-  first_two.write("FLASER 3 1 2 3 0.1 0.2 0.3 0.1 0.2 0.3 1 h 1\nODOM 0.388 0.266 1.24445 0 0 0 2 h 2\n"
-                  "FLASER 3 1 2 3 0.348 0.217 1.34445 0.348 0.217 1.34445 2 h 2\n");
-  io::KeyframeReader small(first_two.path());
+  // Hand-made: keyframe 1 at (1, 0, 90 deg); odometry then says (1, 2, 90 deg + 0.1) before keyframe 2, whose
+  // corrected pose differs. The guess is the odometry seen from keyframe 1: 2 m ahead, 0.1 rad to the left.
+  TempFile log(".log");
+  log.write("ODOM 5 5 0 0 0 0 0.5 h 0.5\nFLASER 3 1 2 3 1 0 1.5707963267948966 1 0 1.5707963267948966 1 h 1\n"
+            "ODOM 1 0 1.5707963267948966 0 0 0 0 h 0\nNEFF 3\nODOM 1 2 1.6707963267948966 0 0 0 2 h 2\n"
+            "FLASER 3 1 2 3 1.1 2 1.69 1.1 2 1.69 2 h 2\n");
+  io::KeyframeReader small(log.path());
   ASSERT_TRUE(small.next(k));
-  EXPECT_FALSE(k.has_odometry);
-  EXPECT_EQ(k.odometry.x, 0.1);
+  EXPECT_EQ(k.odometry_delta.x, 0.0);
+  EXPECT_EQ(k.odometry_delta.theta, 0.0);
   ASSERT_TRUE(small.next(k));
   EXPECT_TRUE(k.has_odometry);
-  EXPECT_EQ(k.odometry.theta, 1.24445);
-  EXPECT_EQ(k.corrected.theta, 1.34445);
+  EXPECT_EQ(k.corrected.x, 1.1);
+  EXPECT_EQ(k.odometry.y, 2.0);
+  EXPECT_NEAR(k.odometry_delta.x, 2.0, 1e-12);
+  EXPECT_NEAR(k.odometry_delta.y, 0.0, 1e-12);
+  EXPECT_NEAR(k.odometry_delta.theta, 0.1, 1e-12);
   EXPECT_FALSE(small.next(k));
 }

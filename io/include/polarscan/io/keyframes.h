@@ -9,20 +9,27 @@ namespace io {
 
 /** \brief A keyframe of a GMapping-corrected CARMEN log (../shared/data/radish-corrected).
   *
-  * In those logs every FLASER line is a keyframe whose pose fields hold GMapping's corrected pose, and the
-  * ODOM lines are the odometry-rate trajectory in the raw odometry frame. The odometry at a keyframe is the
-  * last ODOM message before it (same time stamp in these logs). Consecutive keyframes thus give a
-  * pseudo-ground-truth relative pose (from `corrected`) and an odometry guess (from `odometry`).
+  * In those logs every FLASER line is a keyframe whose pose fields hold GMapping's corrected pose. The ODOM
+  * lines are the odometry-rate trajectory, but re-anchored at every keyframe: an ODOM line echoing the
+  * corrected pose follows each FLASER line and the next ones integrate odometry from there (checked on the
+  * eight logs: the first ODOM after a keyframe lies one odometry step from the corrected pose, not from the
+  * last ODOM before it). So the odometry motion between keyframes a and b is the last ODOM pose before b
+  * seen from a's corrected pose (`odometry_delta`), and the pseudo ground truth is b's corrected pose seen
+  * from a's. Relating ODOM poses of two different keyframes would mix two anchors and leak the correction.
   */
 struct Keyframe {
   /** \brief The FLASER record; scan.laser = scan.odom = the corrected pose. */
   CarmenRecord scan;
   /** \brief The corrected pose (= scan.laser) [m, m, rad]. */
   Pose2D corrected;
-  /** \brief Pose of the last ODOM message before the keyframe [m, m, rad, odometry frame]. */
+  /** \brief Pose of the last ODOM message before the keyframe (the previous keyframe's corrected pose plus
+    * the odometry since) [m, m, rad]. */
   Pose2D odometry;
   /** \brief False when no ODOM message preceded the keyframe (then odometry = corrected). */
   bool has_odometry = false;
+  /** \brief Odometry motion since the previous keyframe, in its corrected frame: the guess for matching this
+    * keyframe against the previous one [m, m, rad]; zero for the first keyframe and while no ODOM was read. */
+  Pose2D odometry_delta;
 };
 
 /** \brief Streams the keyframes of a GMapping-corrected log (plain or gzip), see Keyframe. */
@@ -40,6 +47,8 @@ class KeyframeReader {
   CarmenRecord record_;
   Pose2D last_odometry_;
   bool has_odometry_ = false;
+  Pose2D previous_corrected_;
+  bool has_previous_ = false;
 };
 
 }  // namespace io
