@@ -1,0 +1,127 @@
+#pragma once
+
+#include <cmath>
+#include <exception>
+
+#include <pcl/common/transforms.h>
+
+#include <polarscan/registration/finite_point_search.h>
+#include <polarscan/registration/polar_scan_matching.h>
+
+namespace polarscan {
+
+namespace detail {
+
+/** \brief (x, y, theta) of a transformation: translation x, y and the heading of its x axis. */
+inline Eigen::Vector3d planarPose(const Eigen::Matrix4f& m) {
+  return Eigen::Vector3d(m(0, 3), m(1, 3), std::atan2(static_cast<double>(m(1, 0)), static_cast<double>(m(0, 0))));
+}
+
+/** \brief The transformation of (x, y, theta): rotation about z, translation (x, y, 0). */
+inline Eigen::Matrix4f planarTransform(const Eigen::Vector3d& pose) {
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  const float c = static_cast<float>(std::cos(pose.z())), s = static_cast<float>(std::sin(pose.z()));
+  m(0, 0) = c;
+  m(0, 1) = -s;
+  m(1, 0) = s;
+  m(1, 1) = c;
+  m(0, 3) = static_cast<float>(pose.x());
+  m(1, 3) = static_cast<float>(pose.y());
+  return m;
+}
+
+}  // namespace detail
+
+template <typename PointSource, typename PointTarget>
+PolarScanMatching<PointSource, PointTarget>::PolarScanMatching() {
+  reg_name_ = "PolarScanMatching";
+  max_iterations_ = config_.matching.max_iterations;
+  tree_.reset(new FiniteTargetSearch<PointTarget>());
+}
+
+template <typename PointSource, typename PointTarget>
+void PolarScanMatching<PointSource, PointTarget>::setInputTarget(const PointCloudTargetConstPtr& cloud) {
+  Base::setInputTarget(cloud);
+  target_changed_ = true;
+}
+
+template <typename PointSource, typename PointTarget>
+void PolarScanMatching<PointSource, PointTarget>::setScanGeometry(const ScanGeometry& geometry) {
+  setSourceScanGeometry(geometry);
+  setTargetScanGeometry(geometry);
+}
+
+template <typename PointSource, typename PointTarget>
+void PolarScanMatching<PointSource, PointTarget>::setTargetScanGeometry(const ScanGeometry& geometry) {
+  target_geometry_ = geometry;
+  target_changed_ = true;
+}
+
+template <typename PointSource, typename PointTarget>
+void PolarScanMatching<PointSource, PointTarget>::setConfig(const PsmConfig& config) {
+  config_ = config;
+  max_iterations_ = config.matching.max_iterations;
+}
+
+template <typename PointSource, typename PointTarget>
+PsmConfig PolarScanMatching<PointSource, PointTarget>::getConfig() const {
+  PsmConfig config = config_;
+  config.matching.max_iterations = max_iterations_;
+  return config;
+}
+
+template <typename PointSource, typename PointTarget>
+void PolarScanMatching<PointSource, PointTarget>::prepareScans() {
+  if (target_changed_) {
+    try {
+      target_reader_.read(*target_, target_geometry_, target_scan_);
+    } catch (const std::exception& e) {
+      throw ScanModelError(std::string("target cloud: ") + e.what());
+    }
+    matcher_.setReference(target_scan_);
+    target_changed_ = false;
+  }
+  matcher_.setConfig(resolvePsmConfig(getConfig(), target_scan_.geometry, sensor_preset_));
+  try {
+    source_reader_.read(*input_, source_geometry_, source_scan_);
+  } catch (const std::exception& e) {
+    throw ScanModelError(std::string("source cloud: ") + e.what());
+  }
+}
+
+template <typename PointSource, typename PointTarget>
+void PolarScanMatching<PointSource, PointTarget>::computeTransformation(PointCloudSource& output,
+                                                                        const Matrix4& guess) {
+  const Eigen::Vector3d start = detail::planarPose(guess);
+  result_ = PsmResult();
+  result_.pose = start.allFinite() ? start : Eigen::Vector3d::Zero();
+  try {
+    prepareScans();
+  } catch (const std::exception& e) {  // ScanModelError, or std::invalid_argument from a parameter
+    result_.failure = PsmFailure::kInvalidInput;
+    result_.message = e.what();
+    publish(output);
+    return;
+  }
+  PolarScanMatcher::IterationCallback callback;
+  if (update_visualizer_) {
+    callback = [this](const Eigen::Vector3d& pose) {
+      pcl::transformPointCloud(*input_, visualized_, detail::planarTransform(pose));
+      const pcl::Indices none;
+      update_visualizer_(visualized_, none, *target_, none);
+    };
+  }
+  result_ = matcher_.match(source_scan_, start, callback);
+  publish(output);
+}
+
+template <typename PointSource, typename PointTarget>
+void PolarScanMatching<PointSource, PointTarget>::publish(PointCloudSource& output) {
+  final_transformation_ = detail::planarTransform(result_.pose);
+  transformation_ = final_transformation_;
+  converged_ = result_.converged;
+  nr_iterations_ = result_.iterations;
+  pcl::transformPointCloud(output, output, final_transformation_);
+}
+
+}  // namespace polarscan

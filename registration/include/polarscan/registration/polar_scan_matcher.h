@@ -1,0 +1,78 @@
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <polarscan/common/scan_geometry.h>
+#include <polarscan/registration/polar_preprocessing.h>
+#include <polarscan/registration/polar_projection.h>
+#include <polarscan/registration/psm_config.h>
+#include <polarscan/registration/psm_covariance.h>
+#include <polarscan/registration/psm_orientation_step.h>
+#include <polarscan/registration/psm_result.h>
+#include <polarscan/registration/psm_translation_step.h>
+
+namespace polarscan {
+
+/** \brief Polar Scan Matching on PolarScans (Diosi & Kleeman 2007; Lee et al. 2013, Section 2).
+  *
+  * The point-type independent engine behind PolarScanMatching. The reference scan is preprocessed once
+  * (setReference) and reused for every match; all buffers are kept between matches, so a match allocates
+  * nothing once the scan sizes have been seen.
+  *
+  * Schedule: iterations alternate between an orientation step (first) and a translation step, each after
+  * projecting and resampling the current scan with the latest estimate. The first orientation step
+  * searches +-orientation_window beams, later ones +-orientation_refine_window (and the full window again
+  * when the narrow minimum lies on its edge). Stop when the last translation correction |dx| + |dy| is
+  * under stop_translation and the last rotation correction under stop_rotation for stop_count iterations
+  * in a row, or at max_iterations.
+  */
+class PolarScanMatcher {
+ public:
+  /** \brief Called after every iteration with the current estimate (x, y, theta). */
+  using IterationCallback = std::function<void(const Eigen::Vector3d& pose)>;
+
+  /** \brief Sets a resolved config (no "preset" zeros). \throws std::invalid_argument when out of range. */
+  void setConfig(const PsmConfig& config);
+  const PsmConfig& getConfig() const { return config_; }
+
+  /** \brief Stores the reference scan; it is preprocessed on the next match (or config change). */
+  void setReference(const PolarScan& reference);
+  bool hasReference() const { return has_reference_; }
+  /** \brief The preprocessed reference scan (preprocessing it now if needed). */
+  const PreprocessedScan& getReference();
+  /** \brief How many times the reference was preprocessed (to check the cache). */
+  std::size_t getReferencePreprocessCount() const { return reference_preprocess_count_; }
+
+  /** \brief Matches `current` against the reference, starting at `guess` (x, y, theta). Never throws for
+    * bad scans: failures come back in the result, with a finite pose.
+    */
+  PsmResult match(const PolarScan& current, const Eigen::Vector3d& guess,
+                  const IterationCallback& callback = IterationCallback());
+
+ private:
+  void prepareReference();
+  void projectAndResample(const Eigen::Vector3d& pose);
+  ResidualSelection selection() const;
+
+  PsmConfig config_;
+  bool has_reference_ = false;
+  bool reference_ready_ = false;
+  std::size_t reference_preprocess_count_ = 0;
+  PolarScan reference_raw_;
+  PreprocessedScan reference_;
+  BeamTable reference_beams_;
+  MaskedRanges reference_masked_;
+  std::vector<Eigen::Vector2f> reference_normals_;
+
+  PreprocessedScan current_;
+  BeamTable current_beams_;
+  ProjectedScan projected_;
+  ResampledScan resampled_;
+  MaskedRanges current_masked_;
+  std::vector<double> orientation_errors_;
+};
+
+}  // namespace polarscan

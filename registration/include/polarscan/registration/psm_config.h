@@ -1,0 +1,134 @@
+#pragma once
+
+#include <cstddef>
+#include <optional>
+
+#include <polarscan/common/scan_geometry.h>
+
+namespace polarscan {
+
+/** \brief Parameters of the per-scan preprocessing of Polar Scan Matching (median filter, range limits,
+  * segmentation), applied to the reference and the current scan alike.
+  *
+  * A value of 0 in a field marked "preset" means: take it from the sensor preset (see psmPreset()).
+  */
+struct PsmPreprocessingConfig {
+  /** \brief Median filter width [beams]; default 5 (2 each side, ends repeated); odd, 1 (off) to 15. */
+  int median_window = 5;
+  /** \brief Readings at or below this range are never used [m]; default 0.1; range [0, range_max). */
+  double range_min = 0.1;
+  /** \brief Readings at or beyond this range are never used [m]; default 0 = preset (10 m for the LMS200);
+    * range > range_min. */
+  double range_max = 0.0;
+  /** \brief A segment breaks where consecutive ranges differ by this much and the linear extrapolation of
+    * the two previous readings misses too [m]; default 0.2; range > 0. */
+  double segment_max_distance = 0.2;
+};
+
+/** \brief How the orientation step refines its best whole-beam shift to a fraction of a beam. */
+enum class PsmOrientationRefinement {
+  /** \brief The reference: a parabola through the errors of the best shift and its neighbours. Biased by
+    * up to a few tenths of a beam where the error function is lopsided (convex range profiles). */
+  kParabola,
+  /** \brief One weighted least-squares (Gauss-Newton) step on the range differences at the best shift,
+    * with the reference scan's central-difference slope per beam; unbiased on noise-free scans. */
+  kLeastSquares,
+};
+
+/** \brief The rows H_j of the translation step's least-squares system. */
+enum class PsmTranslationJacobian {
+  /** \brief Eq. (4) as the reference implementation: H_j = (cos phi_j, sin phi_j), exact only for surfaces
+    * facing the sensor. Converges slowly along corridors (the side walls damp every step). */
+  kBearing,
+  /** \brief The exact derivative that Eq. (4) approximates, n_j . dt = (n_j . u_j) dr_j with the reference
+    * surface normal n_j and beam direction u_j, solved in perpendicular distance (point-to-line in polar
+    * form): rows n_j, right-hand side (n_j . u_j) dr_j. Bearings without a normal, or more than 80 deg
+    * from it, keep kBearing's row. Converges in corridors and junctions where kBearing crawls. */
+  kSurfaceNormal,
+};
+
+/** \brief Parameters of the iterative matching (translation step, orientation step, schedule, stop rule,
+  * failure tests and covariance).
+  *
+  * A value of 0 in a field marked "preset" means: take it from the sensor preset (see psmPreset()).
+  */
+struct PsmMatchingConfig {
+  /** \brief Bearings whose range difference exceeds this are left out of the translation step [m];
+    * default 1.0 (use about 0.3 for laser odometry); range > 0. */
+  double max_error = 1.0;
+  /** \brief Weighting factor C of the translation weights w = C / (dr^2 + C) [m^2]; default 0.49 (0.7^2);
+    * range > 0. */
+  double weighting_factor = 0.49;
+  /** \brief Fewest bearings a step may use [beams]; default 0 = preset (40 for the LMS200); range >= 3. */
+  std::size_t min_valid_points = 0;
+  /** \brief Half-width W of the orientation search on its first step (and whenever the narrow search ends
+    * on its edge) [beams]; default 0 = preset (20 for the LMS200); range >= 1. */
+  int orientation_window = 0;
+  /** \brief Half-width of the orientation search on later steps [beams]; default 0 = preset (5 deg worth of
+    * beams); range 1 to orientation_window. */
+  int orientation_refine_window = 0;
+  /** \brief Rows of the translation step; default kSurfaceNormal (kBearing is the reference
+    * implementation's Eq. (4), see PsmTranslationJacobian). */
+  PsmTranslationJacobian translation_jacobian = PsmTranslationJacobian::kSurfaceNormal;
+  /** \brief Sub-beam refinement of the orientation step; default kLeastSquares (kParabola is the
+    * reference implementation's, see PsmOrientationRefinement). */
+  PsmOrientationRefinement orientation_refinement = PsmOrientationRefinement::kLeastSquares;
+  /** \brief Iteration limit (each iteration is one orientation or one translation step); default 30;
+    * range >= 1. Mirrors pcl::Registration::setMaximumIterations. */
+  int max_iterations = 30;
+  /** \brief Stop rule, translation part: |dx| + |dy| of the last translation step [m]; default 0.004
+    * (the reference 0.4 cm); range > 0. */
+  double stop_translation = 0.004;
+  /** \brief Stop rule, rotation part: |dtheta| of the last orientation step [rad]; default 0.0005
+    * (0.03 deg); range > 0. */
+  double stop_rotation = 0.0005;
+  /** \brief The stop rule must hold for this many consecutive iterations; default 3; range >= 1. */
+  int stop_count = 3;
+  /** \brief A translation system whose smallest to largest eigenvalue ratio falls below this is singular
+    * (a featureless corridor); default 0.01; range [0, 1). */
+  double singular_ratio = 0.01;
+  /** \brief When true, hitting max_iterations before the stop rule holds is a failure (kMaxIterations);
+    * default false (as pcl::DefaultConvergenceCriteria: the last estimate is returned as converged). */
+  bool failure_after_max_iterations = false;
+  /** \brief Lower bound on the residual standard deviation used by the covariance [m]; default 0.01 (a
+    * typical range noise; keeps a noise-free corridor's covariance large); range >= 0. */
+  double residual_sigma_floor = 0.01;
+  /** \brief Reference-scan surface normals (used by the covariance and the singularity test) are fitted
+    * over neighbours of one segment spanning at least this length [m]; default 0.5; range > 0. */
+  double normal_span = 0.5;
+};
+
+/** \brief All parameters of Polar Scan Matching, one struct per stage. */
+struct PsmConfig {
+  PsmPreprocessingConfig preprocessing;
+  PsmMatchingConfig matching;
+};
+
+/** \brief The reference implementation's defaults for a sensor (psm-reference.md "Defaults per sensor"):
+  * range_max, min_valid_points, orientation_window and orientation_refine_window filled in.
+  *
+  * LMS200 (181): 10 m, 40, 20, 5; URG-04LX: 5.3 m, 200, 80, 14; UTM-30LX (1081): 7 m, 300, 200, 20.
+  * Models without a reference entry scale the LMS200 preset to their beam spacing (window 20 deg and
+  * refine window 5 deg worth of beams, min_valid_points 40/181 of the beams) and keep its 10 m, except the
+  * 181-beam UTM-30LX, which keeps the UTM-30LX cap of 7 m.
+  */
+PsmConfig psmPreset(SensorModel model);
+
+/** \brief The sensor preset that fits a scan grid, used when none was set explicitly.
+  *
+  * Rule: the first of LMS200-181, LMS200-361, URG-04LX, UTM-30LX whose beam count equals the grid's and
+  * whose field of view lies within 1 deg of it; std::nullopt for any other grid.
+  */
+std::optional<SensorModel> presetModelForGeometry(const ScanGeometry& geometry);
+
+/** \brief Replaces the "preset" zeros of `config` by the values of `model`, or when it is empty of
+  * presetModelForGeometry(geometry), or when that is empty too of the LMS200 preset scaled to the grid's
+  * beam spacing and beam count. Explicit (non-zero) values are kept.
+  */
+PsmConfig resolvePsmConfig(const PsmConfig& config, const ScanGeometry& geometry,
+                           const std::optional<SensorModel>& model);
+
+/** \brief Throws std::invalid_argument naming the first field of a resolved config that is out of range. */
+void validatePsmConfig(const PsmConfig& config);
+
+}  // namespace polarscan

@@ -1,0 +1,55 @@
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include <polarscan/registration/polar_preprocessing.h>
+#include <polarscan/registration/psm_config.h>
+
+namespace polarscan {
+
+/** \brief Ranges of one scan on the reference bearings in the form the orientation search reads:
+  * `range[j]` (any finite value where unusable) and `mask[j]` = 1 where usable, else 0.
+  */
+struct MaskedRanges {
+  std::vector<float> range;
+  std::vector<float> mask;
+  /** \brief Reference scan only: dr/dj, the central difference (r[j+1] - r[j-1]) / 2 [m per beam] where
+    * j - 1, j, j + 1 lie on one segment, else 0. */
+  std::vector<float> slope;
+};
+
+/** \brief Fills `out.slope` from a preprocessed reference scan. */
+void computeRangeSlopes(const PreprocessedScan& reference, MaskedRanges& out);
+
+/** \brief Settings of one orientation search. */
+struct OrientationSearchOptions {
+  int window = 20;                   ///< half-width of the searched shifts [beams]
+  std::size_t min_common = 40;       ///< fewest common bearings for a shift to count
+  PsmOrientationRefinement refinement = PsmOrientationRefinement::kLeastSquares;
+  double min_curvature = 1e-4;       ///< [m] kParabola: smallest curvature e(d-1) + e(d+1) - 2 e(d) refined
+  double max_error = 1.0;            ///< [m] kLeastSquares: larger differences are left out
+  double weighting_factor = 0.49;    ///< [m^2] kLeastSquares: C of the weights C / (dr^2 + C)
+};
+
+/** \brief Result of the orientation search (psm-reference.md, One iteration 3). */
+struct OrientationStep {
+  /** \brief False when no shift had min_common common bearings. */
+  bool found = false;
+  /** \brief Rotation correction [beams of the reference grid]: the best shift plus the parabolic offset. */
+  double shift = 0.0;
+  /** \brief The best whole shift lies on the edge of the searched window. */
+  bool at_edge = false;
+  /** \brief Mean |r_cur[i] - r_ref[i + d]| at the best whole shift d [m]. */
+  double error = 0.0;
+};
+
+/** \brief For every shift d in [-window, window]: e(d) = mean |r_cur[i] - r_ref[i + d]| over the bearings
+  * usable in both; shifts with fewer than `min_common` such bearings are skipped. A minimum inside the
+  * window is refined by a fraction of a beam (options.refinement) when the offset is under one beam.
+  * `errors` is scratch space.
+  */
+OrientationStep searchOrientation(const MaskedRanges& reference, const MaskedRanges& current,
+                                  const OrientationSearchOptions& options, std::vector<double>& errors);
+
+}  // namespace polarscan

@@ -1,0 +1,52 @@
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <polarscan/registration/polar_preprocessing.h>
+#include <polarscan/registration/polar_projection.h>
+
+namespace polarscan {
+
+/** \brief Which bearings a translation step or the final evaluation may use, and how they are weighted. */
+struct ResidualSelection {
+  double range_min = 0.1;         ///< [m] projected ranges at or below are skipped
+  double range_max = 10.0;        ///< [m] projected ranges at or beyond are skipped
+  double max_error = 1.0;         ///< [m] bearings with |r_ref - r_cur| >= max_error are skipped
+  double weighting_factor = 0.49; ///< C [m^2] of w = C / (dr^2 + C)
+
+  /** \brief True when reference beam j and resampled value r (flags f) are usable with difference dr. */
+  bool usable(bool reference_valid, std::uint8_t f, float r, float dr) const {
+    return reference_valid && f == 0 && r > range_min && r < range_max && std::abs(dr) < max_error;
+  }
+  /** \brief w = C / (dr^2 + C). */
+  double weight(double dr) const { return weighting_factor / (dr * dr + weighting_factor); }
+};
+
+/** \brief One weighted least-squares translation step, Eqs. (3)-(4). */
+struct TranslationStep {
+  /** \brief (dx, dy) [m] to add to the current position estimate; zero when the system is singular. */
+  Eigen::Vector2d correction = Eigen::Vector2d::Zero();
+  /** \brief Reference bearings where both scans have a usable reading (before the max_error test). */
+  std::size_t common = 0;
+  /** \brief Of those, the bearings that entered the system. */
+  std::size_t used = 0;
+  /** \brief Smallest / largest eigenvalue of H^T W H (0 when nothing was used). */
+  double condition = 0.0;
+};
+
+/** \brief Solves H^T W H (dx, dy) = H^T W dr, dr_j = r_ref,j - r_cur,j, over the usable reference
+  * bearings j, with the rows of Eq. (4) H_j = (cos phi_j, sin phi_j); or when `normals` is given (one per
+  * reference beam, (0, 0) where unknown) the exact form in perpendicular distance, rows n_j and
+  * right-hand side (n_j . u_j) dr_j (see PsmTranslationJacobian::kSurfaceNormal).
+  */
+TranslationStep estimateTranslation(const PreprocessedScan& reference, const BeamTable& reference_beams,
+                                    const ResampledScan& current, const ResidualSelection& selection,
+                                    const std::vector<Eigen::Vector2f>* normals = nullptr);
+
+/** \brief |n . u| below which a normal is too oblique to the beam for n / (n . u) (cos 80 deg). */
+constexpr float kMinIncidenceCosine = 0.17364818f;
+
+}  // namespace polarscan

@@ -1,0 +1,76 @@
+#include <polarscan/registration/polar_preprocessing.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace polarscan {
+
+void medianFilterRanges(const std::vector<float>& in, int window, std::vector<float>& out) {
+  const long n = static_cast<long>(in.size());
+  out.resize(in.size());
+  const long half = std::max(0, window / 2);
+  const float inf = std::numeric_limits<float>::infinity();
+  float buffer[16];
+  for (long i = 0; i < n; ++i) {
+    long count = 0;
+    for (long k = i - half; k <= i + half; ++k) {
+      const float r = in[static_cast<std::size_t>(std::clamp(k, 0L, n - 1))];
+      float v = std::isfinite(r) ? r : inf;
+      long j = count++;  // insertion sort: the window holds at most 15 values
+      for (; j > 0 && buffer[j - 1] > v; --j) buffer[j] = buffer[j - 1];
+      buffer[j] = v;
+    }
+    const float median = buffer[half];
+    out[static_cast<std::size_t>(i)] = std::isfinite(median) ? median : std::numeric_limits<float>::quiet_NaN();
+  }
+}
+
+void segmentRanges(const std::vector<float>& range, const std::vector<std::uint8_t>& valid, double max_distance,
+                   std::vector<int>& segment) {
+  const std::size_t n = range.size();
+  segment.assign(n, 0);
+  int current = 0;          // id of the open segment, 0 when none is open
+  std::size_t length = 0;   // readings in the open segment
+  int next_id = 1;
+  const auto close = [&](std::size_t last) {
+    if (length == 1) segment[last] = 0;
+    current = 0;
+    length = 0;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!valid[i]) {
+      if (current != 0) close(i - 1);
+      continue;
+    }
+    bool joins = false;
+    if (current != 0) {
+      const double step = std::abs(range[i] - range[i - 1]);
+      const bool on_line = length >= 2 && std::abs(range[i] - (2.0 * range[i - 1] - range[i - 2])) < max_distance;
+      joins = step < max_distance || on_line;
+      if (!joins) close(i - 1);
+    }
+    if (!joins) current = next_id++;
+    segment[i] = current;
+    ++length;
+  }
+  if (current != 0) close(n - 1);
+}
+
+void preprocessScan(const PolarScan& raw, const PsmPreprocessingConfig& config, PreprocessedScan& out) {
+  out.geometry = raw.geometry;
+  medianFilterRanges(raw.ranges, config.median_window, out.range);
+  const std::size_t n = out.range.size();
+  out.valid.resize(n);
+  out.valid_count = 0;
+  const float lo = static_cast<float>(config.range_min);
+  const float hi = static_cast<float>(config.range_max);
+  for (std::size_t i = 0; i < n; ++i) {
+    const float r = out.range[i];
+    out.valid[i] = (r > lo && r < hi) ? 1 : 0;  // NaN compares false
+    out.valid_count += out.valid[i];
+  }
+  segmentRanges(out.range, out.valid, config.segment_max_distance, out.segment);
+}
+
+}  // namespace polarscan

@@ -1,0 +1,205 @@
+#include <polarscan/registration/polar_scan_matcher.h>
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace polarscan {
+
+namespace {
+
+/** Parabolic refinement needs a curvature above this [m] (the reference's 0.01 cm). */
+constexpr double kMinOrientationCurvature = 1e-4;
+
+double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+/** Copies `range` into the masked form, usable(j) deciding the mask. */
+template <typename Usable>
+void fillMasked(const std::vector<float>& range, Usable usable, MaskedRanges& out) {
+  const std::size_t n = range.size();
+  out.range.resize(n);
+  out.mask.resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const bool ok = usable(j);
+    out.range[j] = ok ? range[j] : 0.0f;
+    out.mask[j] = ok ? 1.0f : 0.0f;
+  }
+}
+
+}  // namespace
+
+void PolarScanMatcher::setConfig(const PsmConfig& config) {
+  validatePsmConfig(config);
+  const PsmPreprocessingConfig& a = config.preprocessing;
+  const PsmPreprocessingConfig& b = config_.preprocessing;
+  if (a.median_window != b.median_window || a.range_min != b.range_min || a.range_max != b.range_max ||
+      a.segment_max_distance != b.segment_max_distance || config.matching.normal_span != config_.matching.normal_span)
+    reference_ready_ = false;
+  config_ = config;
+}
+
+void PolarScanMatcher::setReference(const PolarScan& reference) {
+  reference_raw_ = reference;
+  has_reference_ = true;
+  reference_ready_ = false;
+}
+
+const PreprocessedScan& PolarScanMatcher::getReference() {
+  prepareReference();
+  return reference_;
+}
+
+void PolarScanMatcher::prepareReference() {
+  if (reference_ready_ || !has_reference_) return;
+  preprocessScan(reference_raw_, config_.preprocessing, reference_);
+  reference_beams_.build(reference_.geometry);
+  fillMasked(reference_.range, [this](std::size_t j) { return reference_.valid[j] != 0; }, reference_masked_);
+  computeRangeSlopes(reference_, reference_masked_);
+  estimateSurfaceNormals(reference_, reference_beams_, config_.matching.normal_span, reference_normals_);
+  reference_ready_ = true;
+  ++reference_preprocess_count_;
+}
+
+ResidualSelection PolarScanMatcher::selection() const {
+  ResidualSelection s;
+  s.range_min = config_.preprocessing.range_min;
+  s.range_max = config_.preprocessing.range_max;
+  s.max_error = config_.matching.max_error;
+  s.weighting_factor = config_.matching.weighting_factor;
+  return s;
+}
+
+void PolarScanMatcher::projectAndResample(const Eigen::Vector3d& pose) {
+  projectScan(current_, current_beams_, pose, reference_.geometry, projected_);
+  resampleScan(current_, projected_, reference_.geometry, resampled_);
+}
+
+PsmResult PolarScanMatcher::match(const PolarScan& current, const Eigen::Vector3d& guess,
+                                  const IterationCallback& callback) {
+  PsmResult result;
+  result.pose = guess.allFinite() ? guess : Eigen::Vector3d::Zero();
+  const auto fail = [&result](PsmFailure reason, const std::string& message) {
+    result.converged = false;
+    result.failure = reason;
+    result.message = message;
+    return result;
+  };
+  if (!guess.allFinite()) return fail(PsmFailure::kInvalidInput, "the initial guess is not finite");
+  if (!has_reference_) return fail(PsmFailure::kInvalidInput, "no reference scan was set");
+  if (!current.geometry.isValid() || current.ranges.size() != current.geometry.beam_count)
+    return fail(PsmFailure::kInvalidInput, "the current scan's geometry does not match its ranges");
+  prepareReference();
+  const PsmMatchingConfig& m = config_.matching;
+  const std::size_t min_valid = m.min_valid_points;
+  const auto tooFew = [&](const char* which, std::size_t count) {
+    std::ostringstream os;
+    os << "the " << which << " scan has " << count << " valid readings in (" << config_.preprocessing.range_min
+       << ", " << config_.preprocessing.range_max << ") m, at least " << min_valid << " (min_valid_points) are needed";
+    return fail(PsmFailure::kTooFewValidBearings, os.str());
+  };
+  if (reference_.valid_count < min_valid) return tooFew("reference", reference_.valid_count);
+  preprocessScan(current, config_.preprocessing, current_);
+  if (current_.valid_count < min_valid) return tooFew("current", current_.valid_count);
+  current_beams_.build(current_.geometry);
+
+  const double increment = reference_.geometry.angle_increment;
+  const ResidualSelection select = selection();
+  OrientationSearchOptions orientation_options;
+  orientation_options.min_common = min_valid;
+  orientation_options.refinement = m.orientation_refinement;
+  orientation_options.min_curvature = kMinOrientationCurvature;
+  orientation_options.max_error = m.max_error;
+  orientation_options.weighting_factor = m.weighting_factor;
+  Eigen::Vector3d pose = result.pose;
+  double last_translation = 0.0, last_rotation = 0.0;
+  int small_in_a_row = 0;
+  bool stopped = false;
+  bool first_orientation = true;
+  result.failure = PsmFailure::kNone;
+  result.message.clear();
+  for (int iter = 0; iter < m.max_iterations && result.failure == PsmFailure::kNone; ++iter) {
+    projectAndResample(pose);
+    if (iter % 2 == 0) {
+      fillMasked(resampled_.range, [this](std::size_t j) { return resampled_.flags[j] == 0; }, current_masked_);
+      OrientationSearchOptions search = orientation_options;
+      search.window = first_orientation ? m.orientation_window : m.orientation_refine_window;
+      OrientationStep step = searchOrientation(reference_masked_, current_masked_, search, orientation_errors_);
+      if (step.found && step.at_edge && search.window < m.orientation_window) {
+        search.window = m.orientation_window;
+        step = searchOrientation(reference_masked_, current_masked_, search, orientation_errors_);
+      }
+      first_orientation = false;
+      if (!step.found) {
+        std::ostringstream os;
+        os << "orientation search: no rotation within +-" << m.orientation_window << " beams leaves " << min_valid
+           << " (min_valid_points) bearings seen by both scans";
+        fail(PsmFailure::kNoOrientationOverlap, os.str());
+        break;
+      }
+      const double rotation = step.shift * increment;
+      pose.z() += rotation;
+      last_rotation = std::abs(rotation);
+    } else {
+      const TranslationStep step = estimateTranslation(
+          reference_, reference_beams_, resampled_, select,
+          m.translation_jacobian == PsmTranslationJacobian::kSurfaceNormal ? &reference_normals_ : nullptr);
+      std::ostringstream os;
+      if (step.common < min_valid) {
+        os << "translation step: only " << step.common << " bearings are seen by both scans, at least " << min_valid
+           << " (min_valid_points) are needed";
+        fail(PsmFailure::kTooFewValidBearings, os.str());
+        break;
+      }
+      if (step.used < min_valid) {
+        os << "diverged: only " << step.used << " of " << step.common << " common bearings agree within max_error "
+           << m.max_error << " m, at least " << min_valid << " are needed";
+        fail(PsmFailure::kDiverged, os.str());
+        break;
+      }
+      if (step.condition < m.singular_ratio) {
+        os << "translation step: singular system (eigenvalue ratio " << step.condition << " < singular_ratio "
+           << m.singular_ratio << ")";
+        fail(PsmFailure::kSingularTranslation, os.str());
+        break;
+      }
+      if (!step.correction.allFinite() || step.correction.norm() > m.max_error) {
+        os << "diverged: translation step of " << step.correction.norm() << " m exceeds max_error " << m.max_error << " m";
+        fail(PsmFailure::kDiverged, os.str());
+        break;
+      }
+      pose.head<2>() += step.correction;
+      last_translation = step.correction.cwiseAbs().sum();
+    }
+    result.iterations = iter + 1;
+    if (callback) callback(pose);
+    small_in_a_row = (last_translation < m.stop_translation && last_rotation < m.stop_rotation) ? small_in_a_row + 1 : 0;
+    if (small_in_a_row >= m.stop_count) {
+      stopped = true;
+      break;
+    }
+  }
+  pose.z() = wrapAngle(pose.z());
+  result.pose = pose;
+  projectAndResample(pose);
+  const MatchQuality quality =
+      evaluateMatch(reference_, reference_beams_, reference_normals_, resampled_, pose, select, m.residual_sigma_floor);
+  result.mean_residual = quality.mean_residual;
+  result.used_bearings = quality.used;
+  result.covariance = quality.covariance;
+  if (result.failure != PsmFailure::kNone) return result;
+  if (quality.translation_condition < m.singular_ratio) {
+    std::ostringstream os;
+    os << "the translation is not observable: the surfaces constrain one direction " << quality.translation_condition
+       << " times as much as the other (< singular_ratio " << m.singular_ratio << "), e.g. a featureless corridor";
+    return fail(PsmFailure::kSingularTranslation, os.str());
+  }
+  if (!stopped && m.failure_after_max_iterations) {
+    std::ostringstream os;
+    os << "the stop rule did not hold within " << m.max_iterations << " iterations";
+    return fail(PsmFailure::kMaxIterations, os.str());
+  }
+  result.converged = true;
+  return result;
+}
+
+}  // namespace polarscan
