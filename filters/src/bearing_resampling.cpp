@@ -9,8 +9,8 @@ namespace {
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 }  // namespace
 
-bool intersectRayWithPolyline(double bearing, const Eigen::Vector2d* vertices, std::size_t count, double& range) {
-  const Eigen::Vector2d u(std::cos(bearing), std::sin(bearing));
+bool intersectRayWithPolyline(const Eigen::Vector2d& u, const Eigen::Vector2d* vertices, std::size_t count,
+                              double& range) {
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k + 1 < count; ++k) {
     const Eigen::Vector2d& a = vertices[k];

@@ -27,7 +27,11 @@ const ScanPoints& ScanRestorer::restore(const PolarScan& scan) {
   parameters_.validate(scan.geometry.angle_increment);
   diagnostics_.clear();
   const std::size_t n = scan.geometry.beam_count;
-  toScanPoints(scan, points_);
+  if (directions_.size() != n || directions_geometry_ != scan.geometry) {
+    bearingDirections(scan.geometry, directions_);
+    directions_geometry_ = scan.geometry;
+  }
+  toScanPoints(scan, directions_, points_);
   output_ = points_;
   diagnostics_.restored.assign(n, 0);
   if (scan.validCount() < 3) {
@@ -42,7 +46,7 @@ const ScanPoints& ScanRestorer::restore(const PolarScan& scan) {
   restoreRuns();
   if (parameters_.resample_to_bearing_grid)
     for (const RestorationRun& run : diagnostics_.runs)
-      if (run.outcome == RunOutcome::kRestored) resampleRun(run, scan);
+      if (run.outcome == RunOutcome::kRestored) resampleRun(run);
   return output_;
 }
 
@@ -81,15 +85,28 @@ void ScanRestorer::restoreRuns() {
   }
 }
 
-void ScanRestorer::resampleRun(const RestorationRun& run, const PolarScan& scan) {
+void ScanRestorer::resampleRun(const RestorationRun& run) {
   polyline_.assign(output_.begin() + static_cast<long>(run.first) - 1, output_.begin() + static_cast<long>(run.last) + 2);
+  // When the vertices turn counter-clockwise one after the other as seen from the sensor (the usual
+  // case), each beam crosses one edge, found by walking along with the beams; otherwise all edges.
+  const auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); };
+  bool monotonic = true;
+  for (std::size_t k = 0; monotonic && k + 1 < polyline_.size(); ++k)
+    monotonic = cross(polyline_[k], polyline_[k + 1]) > 0.0;
   const Eigen::Vector2d chord[2] = {polyline_.front(), polyline_.back()};
+  std::size_t edge = 0;
   for (std::size_t i = run.first; i <= run.last; ++i) {
-    const double bearing = scan.geometry.bearing(i);
+    const Eigen::Vector2d& u = directions_[i];
     double range = 0.0;
-    if (intersectRayWithPolyline(bearing, polyline_.data(), polyline_.size(), range) ||
-        intersectRayWithPolyline(bearing, chord, 2, range)) {
-      output_[i] = range * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+    bool hit = false;
+    if (monotonic) {
+      while (edge + 2 < polyline_.size() && cross(u, polyline_[edge + 1]) < 0.0) ++edge;
+      hit = intersectRayWithPolyline(u, polyline_.data() + edge, 2, range);
+    }
+    if (!hit) hit = intersectRayWithPolyline(u, polyline_.data(), polyline_.size(), range) ||
+                    intersectRayWithPolyline(u, chord, 2, range);
+    if (hit) {
+      output_[i] = range * u;
     } else {  // the restored surface does not cross this bearing: keep the measurement
       output_[i] = points_[i];
       diagnostics_.restored[i] = 0;

@@ -36,12 +36,16 @@ void segmentScan(const PolarScan& scan, const ScanPoints& points, const Segmenta
   out.segment_index.assign(n, -1);
   const bool abd = parameters.method == SegmentationMethod::kAdaptiveBreakpoint;
   const double increment = scan.geometry.angle_increment;
+  // Eq. (9) is linear in r_{i-1}: D_max = r_{i-1} * factor + sigma.
+  const double factor = adaptiveBreakpointThreshold(1.0, increment, parameters.lambda, 0.0);
   // With no return at i-1, separated() is never asked: a segment starts at i anyway.
   auto separated = [&](std::size_t i) {
-    const double gap = (points[i] - points[i - 1]).norm();
-    if (abd)
-      return gap > adaptiveBreakpointThreshold(scan.ranges[i - 1], increment, parameters.lambda, parameters.sigma);
-    return gap >= parameters.distance;  // Eq. (5)
+    const double gap_sq = (points[i] - points[i - 1]).squaredNorm();
+    if (abd) {
+      const double d_max = scan.ranges[i - 1] * factor + parameters.sigma;
+      return gap_sq > d_max * d_max;
+    }
+    return gap_sq >= parameters.distance * parameters.distance;  // Eq. (5)
   };
   for (std::size_t i = 0; i < n; ++i) {
     if (!isReturn(points[i])) continue;

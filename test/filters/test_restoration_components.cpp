@@ -378,17 +378,19 @@ TEST(Interpolation, ChainFromTwoDifferentSurfacesFallsBackToCartesian) {
 
 // --- Bearing resampling ----------------------------------------------------------------------------------
 
+Eigen::Vector2d dir(double bearing) { return {std::cos(bearing), std::sin(bearing)}; }
+
 TEST(BearingResampling, NearestCrossingOfTheRay) {
   const Eigen::Vector2d line[2] = {{1, -1}, {1, 1}};
   double r = 0.0;
-  ASSERT_TRUE(intersectRayWithPolyline(0.0, line, 2, r));
+  ASSERT_TRUE(intersectRayWithPolyline(dir(0.0), line, 2, r));
   EXPECT_NEAR(r, 1.0, 1e-12);
-  ASSERT_TRUE(intersectRayWithPolyline(M_PI / 4, line, 2, r));
+  ASSERT_TRUE(intersectRayWithPolyline(dir(M_PI / 4), line, 2, r));
   EXPECT_NEAR(r, std::sqrt(2.0), 1e-12);
-  EXPECT_FALSE(intersectRayWithPolyline(M_PI / 2, line, 2, r));
-  EXPECT_FALSE(intersectRayWithPolyline(M_PI, line, 2, r));  // behind the sensor
+  EXPECT_FALSE(intersectRayWithPolyline(dir(M_PI / 2), line, 2, r));
+  EXPECT_FALSE(intersectRayWithPolyline(dir(M_PI), line, 2, r));  // behind the sensor
   const Eigen::Vector2d folded[4] = {{2, -1}, {2, 1}, {1, 1}, {1, -1}};
-  ASSERT_TRUE(intersectRayWithPolyline(0.0, folded, 4, r));
+  ASSERT_TRUE(intersectRayWithPolyline(dir(0.0), folded, 4, r));
   EXPECT_NEAR(r, 1.0, 1e-12);
 }
 

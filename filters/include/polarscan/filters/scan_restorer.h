@@ -63,10 +63,12 @@ class ScanRestorer {
  private:
   void markTargets(std::size_t beam_count);
   void restoreRuns();
-  void resampleRun(const RestorationRun& run, const PolarScan& scan);
+  void resampleRun(const RestorationRun& run);
 
   RestorationParameters parameters_;
   RestorationDiagnostics diagnostics_;
+  ScanGeometry directions_geometry_;  // the grid `directions_` was computed for
+  ScanPoints directions_;
   ScanPoints points_;
   ScanPoints output_;
   ScanPoints polyline_;
