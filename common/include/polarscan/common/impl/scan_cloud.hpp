@@ -80,15 +80,18 @@ PolarScan toPolarScan(const pcl::PointCloud<PointT>& cloud, const ScanGeometry& 
     bearing = lo + std::fmod(std::fmod(bearing - lo, 2.0 * M_PI) + 2.0 * M_PI, 2.0 * M_PI);
     const double t = (bearing - geometry.angle_min) / geometry.angle_increment;
     const long beam = std::lround(t);
-    std::ostringstream where;
-    where << "point " << b.index[k] << " (bearing " << b.bearing[k] * 180.0 / M_PI << " deg)";
+    const auto where = [&] {  // built only for an error message: a stream per point is slow
+      std::ostringstream s;
+      s << "point " << b.index[k] << " (bearing " << b.bearing[k] * 180.0 / M_PI << " deg)";
+      return s.str();
+    };
     if (beam < 0 || beam >= static_cast<long>(geometry.beam_count))
-      throw ScanModelError(where.str() + " lies outside the scan's field of view");
+      throw ScanModelError(where() + " lies outside the scan's field of view");
     if (std::abs(t - static_cast<double>(beam)) > options.grid_tolerance)
-      throw ScanModelError(where.str() + " is not on the scan's regular bearing grid (off by " +
+      throw ScanModelError(where() + " is not on the scan's regular bearing grid (off by " +
                            std::to_string(std::abs(t - beam)) + " increments)");
     if (beam <= previous_beam)
-      throw ScanModelError(where.str() + (beam == previous_beam ? " falls on the same beam as the point before it"
+      throw ScanModelError(where() + (beam == previous_beam ? " falls on the same beam as the point before it"
                                                                 : " breaks the bearing order"));
     previous_beam = beam;
     scan.ranges[static_cast<std::size_t>(beam)] = b.range[k];
