@@ -5,3 +5,6 @@ polarscan_add_test(test_filters
 polarscan_add_test(test_filters_icp
   SOURCES test_restoration_icp.cpp
   DEPENDS polarscan::filters polarscan::simulation pcl_registration pcl_search pcl_kdtree)
+polarscan_add_test(test_filters_psm
+  SOURCES test_restoration_psm.cpp
+  DEPENDS polarscan::filters polarscan::registration polarscan::simulation)
