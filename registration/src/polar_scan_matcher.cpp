@@ -106,7 +106,9 @@ PsmResult PolarScanMatcher::match(const PolarScan& current, const Eigen::Vector3
   const ResidualSelection select = selection();
   OrientationSearchOptions orientation_options;
   orientation_options.min_common = min_valid;
-  orientation_options.refinement = m.orientation_refinement;
+  orientation_options.refinement = m.translation_jacobian == PsmTranslationJacobian::kSurfaceNormal
+                                       ? PsmOrientationRefinement::kNone
+                                       : m.orientation_refinement;
   orientation_options.min_curvature = kMinOrientationCurvature;
   orientation_options.max_error = m.max_error;
   orientation_options.weighting_factor = m.weighting_factor;
@@ -142,7 +144,8 @@ PsmResult PolarScanMatcher::match(const PolarScan& current, const Eigen::Vector3
     } else {
       const TranslationStep step = estimateTranslation(
           reference_, reference_beams_, resampled_, select,
-          m.translation_jacobian == PsmTranslationJacobian::kSurfaceNormal ? &reference_normals_ : nullptr);
+          m.translation_jacobian == PsmTranslationJacobian::kSurfaceNormal ? &reference_normals_ : nullptr,
+          pose.head<2>());
       std::ostringstream os;
       if (step.common < min_valid) {
         os << "translation step: only " << step.common << " bearings are seen by both scans, at least " << min_valid
@@ -168,7 +171,9 @@ PsmResult PolarScanMatcher::match(const PolarScan& current, const Eigen::Vector3
         break;
       }
       pose.head<2>() += step.correction;
+      pose.z() += step.rotation;
       last_translation = step.correction.cwiseAbs().sum();
+      if (step.rotation != 0.0) last_rotation = std::abs(step.rotation);
     }
     result.iterations = iter + 1;
     if (callback) callback(pose);

@@ -89,7 +89,7 @@ OrientationStep searchOrientation(const MaskedRanges& reference, const MaskedRan
   step.error = errors[static_cast<std::size_t>(best)];
   step.shift = static_cast<double>(best - w);
   step.at_edge = best == 0 || best == 2 * w;
-  if (!step.at_edge) {
+  if (!step.at_edge && options.refinement != PsmOrientationRefinement::kNone) {
     const double offset = options.refinement == PsmOrientationRefinement::kParabola
                               ? parabolaOffset(errors, static_cast<std::size_t>(best), options.min_curvature)
                               : leastSquaresOffset(reference, current, best - w, options);

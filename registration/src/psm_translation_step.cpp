@@ -2,15 +2,19 @@
 
 #include <cmath>
 
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
 #include <polarscan/registration/symmetric_2x2.h>
 
 namespace polarscan {
 
 TranslationStep estimateTranslation(const PreprocessedScan& reference, const BeamTable& reference_beams,
                                     const ResampledScan& current, const ResidualSelection& selection,
-                                    const std::vector<Eigen::Vector2f>* normals) {
+                                    const std::vector<Eigen::Vector2f>* normals, const Eigen::Vector2d& position) {
   TranslationStep step;
-  double a11 = 0, a12 = 0, a22 = 0, b1 = 0, b2 = 0;
+  Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
   const std::size_t n = reference.range.size();
   for (std::size_t j = 0; j < n; ++j) {
     if (!reference.valid[j] || current.flags[j] != 0) continue;
@@ -19,27 +23,36 @@ TranslationStep estimateTranslation(const PreprocessedScan& reference, const Bea
     if (!selection.usable(true, 0, current.range[j], dr)) continue;
     ++step.used;
     const double w = selection.weight(dr);
-    double c = reference_beams.cos[j], s = reference_beams.sin[j], e = dr;
+    const double ux = reference_beams.cos[j], uy = reference_beams.sin[j];
+    Eigen::Vector3d h(ux, uy, 0.0);
+    double e = dr;
     if (normals) {
+      // Perpendicular distance (n . u) dr = n . (dt + dtheta perp(p - t)), p the reference point.
       const Eigen::Vector2f& nrm = (*normals)[j];
-      const float incidence = nrm.x() * reference_beams.cos[j] + nrm.y() * reference_beams.sin[j];
-      if (std::abs(incidence) >= kMinIncidenceCosine) {  // perpendicular distance (n . u) dr = n . dt
-        c = nrm.x();
-        s = nrm.y();
+      const double incidence = nrm.x() * ux + nrm.y() * uy;
+      const double lx = reference.range[j] * ux - position.x(), ly = reference.range[j] * uy - position.y();
+      if (std::abs(incidence) >= kMinIncidenceCosine) {
+        h = Eigen::Vector3d(nrm.x(), nrm.y(), nrm.x() * -ly + nrm.y() * lx);
         e = dr * incidence;
+      } else {
+        h.z() = -ux * ly + uy * lx;
       }
     }
-    a11 += w * c * c;
-    a12 += w * c * s;
-    a22 += w * s * s;
-    b1 += w * c * e;
-    b2 += w * s * e;
+    a.noalias() += w * h * h.transpose();
+    b += w * e * h;
   }
   if (step.used == 0) return step;
-  step.condition = eigenvalueRatio(a11, a12, a22);
-  const double det = a11 * a22 - a12 * a12;
+  step.condition = eigenvalueRatio(a(0, 0), a(0, 1), a(1, 1));
+  if (normals) {
+    const Eigen::Vector3d x = a.ldlt().solve(b);
+    if (!(a.determinant() > 0.0)) return step;
+    step.correction = x.head<2>();
+    step.rotation = x.z();
+    return step;
+  }
+  const double det = a(0, 0) * a(1, 1) - a(0, 1) * a(0, 1);
   if (!(det > 0.0)) return step;
-  step.correction = Eigen::Vector2d((a22 * b1 - a12 * b2) / det, (a11 * b2 - a12 * b1) / det);
+  step.correction = Eigen::Vector2d((a(1, 1) * b(0) - a(0, 1) * b(1)) / det, (a(0, 0) * b(1) - a(0, 1) * b(0)) / det);
   return step;
 }
 

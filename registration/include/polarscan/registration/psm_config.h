@@ -30,6 +30,8 @@ enum class PsmOrientationRefinement {
   /** \brief The reference: a parabola through the errors of the best shift and its neighbours. Biased by
     * up to a few tenths of a beam where the error function is lopsided (convex range profiles). */
   kParabola,
+  /** \brief Whole beams only. */
+  kNone,
   /** \brief One weighted least-squares (Gauss-Newton) step on the range differences at the best shift,
     * with the reference scan's central-difference slope per beam; unbiased on noise-free scans. */
   kLeastSquares,
@@ -42,8 +44,10 @@ enum class PsmTranslationJacobian {
   kBearing,
   /** \brief The exact derivative that Eq. (4) approximates, n_j . dt = (n_j . u_j) dr_j with the reference
     * surface normal n_j and beam direction u_j, solved in perpendicular distance (point-to-line in polar
-    * form): rows n_j, right-hand side (n_j . u_j) dr_j. Bearings without a normal, or more than 80 deg
-    * from it, keep kBearing's row. Converges in corridors and junctions where kBearing crawls. */
+    * form): rows n_j, right-hand side (n_j . u_j) dr_j, solved jointly with the rotation about the current
+    * sensor (column n_j . perp(p_j - t)). Bearings without a normal, or more than 80 deg from it, keep
+    * kBearing's row. Converges in a few iterations, also in corridors and junctions where kBearing's
+    * alternation crawls. */
   kSurfaceNormal,
 };
 
@@ -70,8 +74,10 @@ struct PsmMatchingConfig {
   /** \brief Rows of the translation step; default kSurfaceNormal (kBearing is the reference
     * implementation's Eq. (4), see PsmTranslationJacobian). */
   PsmTranslationJacobian translation_jacobian = PsmTranslationJacobian::kSurfaceNormal;
-  /** \brief Sub-beam refinement of the orientation step; default kLeastSquares (kParabola is the
-    * reference implementation's, see PsmOrientationRefinement). */
+  /** \brief Sub-beam refinement of the orientation step with kBearing rows; default kLeastSquares
+    * (kParabola is the reference implementation's, see PsmOrientationRefinement). With kSurfaceNormal rows
+    * the translation step estimates the rotation jointly (its fraction of a beam included) and the
+    * orientation step shifts by whole beams only (kNone). */
   PsmOrientationRefinement orientation_refinement = PsmOrientationRefinement::kLeastSquares;
   /** \brief Iteration limit (each iteration is one orientation or one translation step); default 30;
     * range >= 1. Mirrors pcl::Registration::setMaximumIterations. */

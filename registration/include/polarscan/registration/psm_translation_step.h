@@ -29,6 +29,8 @@ struct ResidualSelection {
 struct TranslationStep {
   /** \brief (dx, dy) [m] to add to the current position estimate; zero when the system is singular. */
   Eigen::Vector2d correction = Eigen::Vector2d::Zero();
+  /** \brief Rotation correction [rad] (kSurfaceNormal only; 0 with Eq. (4)'s rows). */
+  double rotation = 0.0;
   /** \brief Reference bearings where both scans have a usable reading (before the max_error test). */
   std::size_t common = 0;
   /** \brief Of those, the bearings that entered the system. */
@@ -40,11 +42,13 @@ struct TranslationStep {
 /** \brief Solves H^T W H (dx, dy) = H^T W dr, dr_j = r_ref,j - r_cur,j, over the usable reference
   * bearings j, with the rows of Eq. (4) H_j = (cos phi_j, sin phi_j); or when `normals` is given (one per
   * reference beam, (0, 0) where unknown) the exact form in perpendicular distance, rows n_j and
-  * right-hand side (n_j . u_j) dr_j (see PsmTranslationJacobian::kSurfaceNormal).
+  * right-hand side (n_j . u_j) dr_j, together with the rotation about the current sensor at `position`
+  * [m, reference frame], column n_j . perp(p_j - position) (see PsmTranslationJacobian::kSurfaceNormal).
   */
 TranslationStep estimateTranslation(const PreprocessedScan& reference, const BeamTable& reference_beams,
                                     const ResampledScan& current, const ResidualSelection& selection,
-                                    const std::vector<Eigen::Vector2f>* normals = nullptr);
+                                    const std::vector<Eigen::Vector2f>* normals = nullptr,
+                                    const Eigen::Vector2d& position = Eigen::Vector2d::Zero());
 
 /** \brief |n . u| below which a normal is too oblique to the beam for n / (n . u) (cos 80 deg). */
 constexpr float kMinIncidenceCosine = 0.17364818f;
