@@ -37,6 +37,19 @@ Cloud restore(ScanRestoration<pcl::PointXYZ>& filter, const PolarScan& scan) {
 
 bool finite(const pcl::PointXYZ& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 
+/** The output holds exactly the points fromPolarScan makes of `scan`. */
+void expectUnchanged(const Cloud& out, const PolarScan& scan) {
+  const Cloud::Ptr in = cloudOf(scan);
+  ASSERT_EQ(out.size(), in->size());
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    EXPECT_EQ(finite(out[k]), finite((*in)[k])) << k;
+    if (finite(out[k])) {
+      EXPECT_EQ(out[k].x, (*in)[k].x) << k;
+      EXPECT_EQ(out[k].y, (*in)[k].y) << k;
+    }
+  }
+}
+
 /** Largest |x - wall_x| over the finite points of a cloud [m]. */
 double maxWallDistance(const Cloud& cloud, double wall_x) {
   double worst = 0.0;
@@ -188,16 +201,9 @@ TEST(ScanRestorationStatic, ScanWithoutSmallSegmentsOrSharpTurnsIsReturnedUnchan
   for (Interpolation i : kAllInterpolations) {
     ScanRestoration<pcl::PointXYZ> f;
     f.setInterpolation(i);
-    const Cloud::Ptr in = cloudOf(scan);
-    f.setInputCloud(in);
-    Cloud out;
-    f.filter(out);
+    const Cloud out = restore(f, scan);
     EXPECT_TRUE(f.getDiagnostics().targets.empty());
-    ASSERT_EQ(out.size(), in->size());
-    for (std::size_t k = 0; k < out.size(); ++k) {
-      EXPECT_EQ(out[k].x, (*in)[k].x);
-      EXPECT_EQ(out[k].y, (*in)[k].y);
-    }
+    expectUnchanged(out, scan);
   }
 }
 
@@ -226,10 +232,7 @@ TEST(ScanRestorationEdges, FewerThanFivePoints) {
     ScanRestoration<pcl::PointXYZ> f;
     f.setScanGeometry(scan.geometry);
     f.setTargetSizeBounds(0.0, 1.0);  // every segment is a target: still nothing to anchor on
-    const Cloud out = restore(f, scan);
-    ASSERT_EQ(out.size(), n);
-    const Cloud::Ptr in = cloudOf(scan);
-    for (std::size_t k = 0; k < n; ++k) EXPECT_FLOAT_EQ(out[k].x, (*in)[k].x);
+    expectUnchanged(restore(f, scan), scan);
   }
 }
 
@@ -252,14 +255,8 @@ TEST(ScanRestorationEdges, TargetsTouchingTheFirstOrLastBeamOrNoReturnsStayUncha
   EXPECT_EQ(d.runs[1].outcome, RunOutcome::kNoLeftNeighbour);
   EXPECT_EQ(d.runs[2].outcome, RunOutcome::kNoRightNeighbour);
   EXPECT_EQ(d.runs[3].outcome, RunOutcome::kNoRightNeighbour);
-  const Cloud::Ptr in = cloudOf(scan);
-  for (std::size_t k = 0; k < out.size(); ++k) {
-    EXPECT_FALSE(d.restored[k]);
-    EXPECT_EQ(finite(out[k]), finite((*in)[k]));
-    if (finite(out[k])) {
-      EXPECT_EQ(out[k].x, (*in)[k].x);
-    }
-  }
+  for (std::size_t k = 0; k < out.size(); ++k) EXPECT_FALSE(d.restored[k]);
+  expectUnchanged(out, scan);
 }
 
 TEST(ScanRestorationEdges, AllTargetsScanIsUnchanged) {
@@ -270,13 +267,7 @@ TEST(ScanRestorationEdges, AllTargetsScanIsUnchanged) {
   ScanRestoration<pcl::PointXYZ> f;
   const Cloud out = restore(f, scan);
   ASSERT_EQ(f.getDiagnostics().targets.size(), 1u);
-  const Cloud::Ptr in = cloudOf(scan);
-  for (std::size_t k = 0; k < out.size(); ++k) {
-    EXPECT_EQ(finite(out[k]), finite((*in)[k]));
-    if (finite(out[k])) {
-      EXPECT_EQ(out[k].y, (*in)[k].y);
-    }
-  }
+  expectUnchanged(out, scan);
 }
 
 TEST(ScanRestorationEdges, CurvatureMethodsFallBackToCartesianBesideAOnePointSegment) {
