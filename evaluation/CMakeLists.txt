@@ -1,17 +1,9 @@
 # polarscan::evaluation: methods (matcher + optional restoration), metrics, figures. No pcl_io here:
 # reading data sets (PCD, CARMEN, bags) lives in polarscan::evaluation_datasets below.
-set(_eval_deps polarscan::common polarscan::filters pcl_common pcl_filters pcl_registration pcl_kdtree pcl_search Eigen3::Eigen)
-set(_eval_defs "")
-# PSM joins the build as soon as its header exists.
-if(TARGET polarscan::registration AND EXISTS ${PROJECT_SOURCE_DIR}/registration/include/polarscan/registration/polar_scan_matching.h)
-  list(APPEND _eval_deps polarscan::registration)
-  list(APPEND _eval_defs POLARSCAN_EVALUATION_HAS_PSM=1)
-endif()
-
+set(_eval_deps polarscan::common polarscan::filters polarscan::registration pcl_common pcl_filters pcl_registration pcl_kdtree pcl_search Eigen3::Eigen)
 polarscan_add_library(evaluation
   SOURCES src/method.cpp src/method_runner.cpp src/metrics.cpp src/evaluate.cpp
   DEPENDS ${_eval_deps})
-target_compile_definitions(polarscan_evaluation PUBLIC ${_eval_defs})
 
 # polarscan::evaluation_datasets: the evaluation sets read from disk (simulated pair directories, CARMEN
 # logs with relations, GMapping keyframe logs, ROS bags). Links pcl_io through polarscan::io.

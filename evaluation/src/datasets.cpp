@@ -117,40 +117,25 @@ std::vector<EvalPair> loadRelationPairs(const std::string& log, const std::strin
   return relationPairs(scans, io::readRelations(relations), max_gap, limit, stats);
 }
 
-std::vector<EvalPair> keyframePairs(const std::vector<io::CarmenRecord>& records, std::size_t limit,
-                                    LoadStats* stats) {
+std::vector<EvalPair> keyframePairs(const std::vector<io::Keyframe>& keyframes, std::size_t limit, LoadStats* stats) {
   LoadStats local;
   LoadStats& s = stats ? *stats : local;
   s = LoadStats();
-  struct Keyframe {
-    const io::CarmenRecord* scan;
-    std::optional<io::Pose2D> odometry;
-  };
-  std::vector<Keyframe> keyframes;
-  const io::CarmenRecord* previous = nullptr;
-  for (const auto& r : records) {
-    if (r.hasScan()) {
-      keyframes.push_back({&r, std::nullopt});
-    } else {
-      const bool echo = previous && previous->hasScan() && samePose(r.odom, previous->laser);
-      if (!echo && !keyframes.empty() && !keyframes.back().odometry) keyframes.back().odometry = r.odom;
-    }
-    previous = &r;
-  }
   std::vector<EvalPair> pairs;
   ScanCloud::ConstPtr reference;
   for (std::size_t k = 1; k < keyframes.size() && !full(pairs, limit); ++k) {
     ++s.candidates;
-    const Keyframe& a = keyframes[k - 1];
-    const Keyframe& b = keyframes[k];
+    const io::Keyframe& a = keyframes[k - 1];
+    const io::Keyframe& b = keyframes[k];
     EvalPair pair;
     pair.id = std::to_string(k);
-    pair.reference = reference ? reference : scanCloud(a.scan->scan);
-    pair.current = scanCloud(b.scan->scan);
+    pair.reference = reference ? reference : scanCloud(a.scan.scan);
+    pair.current = scanCloud(b.scan.scan);
     reference = pair.current;
-    pair.truth = between(a.scan->laser, b.scan->laser);
-    if (a.odometry && b.odometry)
-      pair.guess = between(*a.odometry, *b.odometry);
+    pair.truth = between(a.corrected, b.corrected);
+    // The last ODOM before b is GMapping's echo of a's corrected pose when no odometry arrived in between.
+    if (b.has_odometry && !samePose(b.odometry, a.corrected))
+      pair.guess = {b.odometry_delta.x, b.odometry_delta.y, b.odometry_delta.theta};
     else
       ++s.without_odometry;
     pairs.push_back(std::move(pair));
@@ -160,15 +145,11 @@ std::vector<EvalPair> keyframePairs(const std::vector<io::CarmenRecord>& records
 }
 
 std::vector<EvalPair> loadKeyframePairs(const std::string& log, std::size_t limit, LoadStats* stats) {
-  std::vector<io::CarmenRecord> records;
-  io::CarmenLogReader reader(log);
-  io::CarmenRecord record;
-  std::size_t scans = 0;
-  while (reader.next(record)) {
-    if (record.hasScan() && limit > 0 && scans++ > limit) break;
-    records.push_back(record);
-  }
-  return keyframePairs(records, limit, stats);
+  std::vector<io::Keyframe> keyframes;
+  io::KeyframeReader reader(log);
+  io::Keyframe keyframe;
+  while ((limit == 0 || keyframes.size() <= limit) && reader.next(keyframe)) keyframes.push_back(keyframe);
+  return keyframePairs(keyframes, limit, stats);
 }
 
 std::vector<EvalPair> loadStationaryBagPairs(const std::string& bag, const std::string& topic, std::size_t limit,

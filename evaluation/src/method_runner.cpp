@@ -11,9 +11,7 @@
 #include <pcl/registration/transformation_estimation_2D.h>
 
 #include <polarscan/filters/scan_restoration.h>
-#if POLARSCAN_EVALUATION_HAS_PSM
 #include <polarscan/registration/polar_scan_matching.h>
-#endif
 
 namespace polarscan {
 namespace evaluation {
@@ -70,11 +68,7 @@ Registration::Ptr makeNdt2d(const Ndt2dConfig& config) {
 Registration::Ptr makeMatcher(const Method& method, const MatcherConfig& config) {
   switch (method.matcher) {
     case MatcherKind::kPsm:
-#if POLARSCAN_EVALUATION_HAS_PSM
       return std::make_shared<PolarScanMatching<Point, Point>>();
-#else
-      throw MethodError("method '" + toString(method) + "': this build has no PolarScanMatching");
-#endif
     case MatcherKind::kIcp: return makeIcp(config.icp, false);
     case MatcherKind::kIcp2d: return makeIcp(config.icp, true);
     case MatcherKind::kNdt2d: return makeNdt2d(config.ndt2d);
@@ -166,10 +160,8 @@ MatchOutcome MethodRunner::match(const ScanCloud& reference, const ScanCloud& cu
     }
     outcome.pose = matrixToPose(transform);
     outcome.converged = matcher.hasConverged();
-#if POLARSCAN_EVALUATION_HAS_PSM
     if (!outcome.converged && impl_->method.matcher == MatcherKind::kPsm)
       outcome.reason = static_cast<const PolarScanMatching<Point, Point>&>(matcher).getFailureMessage();
-#endif
     if (!outcome.converged && outcome.reason.empty()) outcome.reason = matcher.getClassName() + " did not converge";
   } catch (const std::exception& e) {
     outcome.converged = false;

@@ -6,6 +6,7 @@
 
 #include <polarscan/evaluation/evaluate.h>
 #include <polarscan/io/carmen_log.h>
+#include <polarscan/io/keyframes.h>
 #include <polarscan/io/relations.h>
 
 namespace polarscan {
@@ -38,21 +39,17 @@ std::vector<EvalPair> relationPairs(const std::vector<io::CarmenRecord>& scans,
                                     const std::vector<io::Relation>& relations, double max_gap,
                                     std::size_t limit = 0, LoadStats* stats = nullptr);
 
-/** \brief Consecutive keyframes of a GMapping-corrected log (FLASER lines = keyframes whose pose is the
-  * corrected pose): truth = relative corrected pose, guess = relative raw odometry.
-  *
-  * In these logs FLASER's pose = odom = the corrected pose, so the odometry comes from the ODOM lines:
-  * an ODOM line right after a scan that repeats the scan's pose is GMapping's echo and skipped; the
-  * odometry of keyframe k is the first other ODOM line after it and before keyframe k + 1. Timestamps
-  * are printed with 6 significant digits, so line order is the only clock; the following ODOM agrees
-  * better with the corrected motion than the preceding one (median guess error on acapulco 2.9 cm vs
-  * 10.6 cm, csail 7.0 cm vs 16.1 cm). A keyframe without such a line (orebro has 18 ODOM lines for 237
-  * keyframes) gives its pairs the guess 0 and counts them in LoadStats::without_odometry.
-  * Ids are the 0-based index of the current keyframe; family "". */
+/** \brief Consecutive keyframes of a GMapping-corrected log (io::KeyframeReader: FLASER lines are keyframes
+  * whose pose is GMapping's corrected pose): truth = the relative corrected pose, guess = the odometry
+  * motion since the previous keyframe (io::Keyframe::odometry_delta; the ODOM lines are re-anchored at every
+  * keyframe, see io/keyframes.h). A pair with no ODOM line between its keyframes other than GMapping's echo of
+  * the first one's pose (all of orebro) gets the guess 0 and counts in LoadStats::without_odometry.
+  * Ids are the 0-based index of the current keyframe; family "". `limit` > 0 keeps the first pairs only.
+  * \throws io::FormatError naming the file and line. */
 std::vector<EvalPair> loadKeyframePairs(const std::string& log, std::size_t limit = 0, LoadStats* stats = nullptr);
 
-/** \brief keyframe pairs from records in file order (see loadKeyframePairs). */
-std::vector<EvalPair> keyframePairs(const std::vector<io::CarmenRecord>& records, std::size_t limit = 0,
+/** \brief Keyframe pairs from keyframes already read, in log order (see loadKeyframePairs). */
+std::vector<EvalPair> keyframePairs(const std::vector<io::Keyframe>& keyframes, std::size_t limit = 0,
                                     LoadStats* stats = nullptr);
 
 /** \brief A stationary scanner in a ROS 1 bag: every scan of `topic` after the first is matched against

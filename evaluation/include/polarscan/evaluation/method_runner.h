@@ -52,13 +52,14 @@ struct IcpConfig {
 /** \brief Parameters of pcl::NormalDistributionsTransform2D for the `ndt2d` method. The grid is laid in the
   * reference sensor frame, centred on the sensor. */
 struct Ndt2dConfig {
-  /** \brief Cell size [m]; default 0.5, range > 0 (about twice the spacing of wall points at 3 m). */
-  double grid_step = 0.5;
-  /** \brief Half side of the grid [m]; default 20, range > grid_step (covers a 30 m scanner's view at
-    * 0.5 m cells in 80 x 80 cells). */
+  /** \brief Cell size [m]; default 1.0, range > 0. With 0.5 m cells or full Newton steps NDT2D diverged on
+    * half of the test room's pairs (0-0.3 m, 0-9 deg from a zero guess); 1 m cells and 0.1 steps solved all. */
+  double grid_step = 1.0;
+  /** \brief Half side of the grid [m]; default 20, range > grid_step (a 40 m x 40 m grid around the
+    * reference sensor). */
   double grid_extent = 20.0;
-  /** \brief Newton step scale for x, y and theta; default 1.0 (full Newton steps), range (0, 1]. */
-  double optimization_step = 1.0;
+  /** \brief Newton step scale for x, y and theta; default 0.1, range (0, 1] (1 = full Newton steps). */
+  double optimization_step = 0.1;
   /** \brief Iteration limit; default 50, range >= 1. */
   int max_iterations = 50;
   /** \brief Stop when an iteration moves the estimate by less than this squared translation [m^2];

@@ -1,0 +1,73 @@
+#include <gtest/gtest.h>
+
+#include <polarscan/evaluation/method.h>
+
+namespace polarscan {
+namespace evaluation {
+namespace {
+
+TEST(ParseMethod, MatcherAlone) {
+  const Method m = parseMethod("icp2d");
+  EXPECT_EQ(m.matcher, MatcherKind::kIcp2d);
+  EXPECT_FALSE(m.restore.has_value());
+}
+
+TEST(ParseMethod, MatcherWithInterpolation) {
+  const Method m = parseMethod("psm+polynomial");
+  EXPECT_EQ(m.matcher, MatcherKind::kPsm);
+  ASSERT_TRUE(m.restore.has_value());
+  EXPECT_EQ(*m.restore, Interpolation::kPolynomial);
+}
+
+TEST(ParseMethod, RoundTripsEveryCombination) {
+  for (const char* matcher : {"psm", "icp", "icp2d", "ndt2d"}) {
+    for (const char* suffix : {"", "+linear", "+nearest", "+polynomial", "+cartesian"}) {
+      const std::string text = std::string(matcher) + suffix;
+      EXPECT_EQ(toString(parseMethod(text)), text);
+    }
+  }
+}
+
+TEST(ParseMethod, ErrorsNameTheBadPart) {
+  try {
+    parseMethod("sicp+linear");
+    FAIL() << "expected MethodError";
+  } catch (const MethodError& e) {
+    EXPECT_NE(std::string(e.what()).find("sicp"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("psm"), std::string::npos) << "should list valid matchers: " << e.what();
+  }
+  try {
+    parseMethod("psm+cubic");
+    FAIL() << "expected MethodError";
+  } catch (const MethodError& e) {
+    EXPECT_NE(std::string(e.what()).find("cubic"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parseMethod(""), MethodError);
+  EXPECT_THROW(parseMethod("+linear"), MethodError);
+  EXPECT_THROW(parseMethod("psm+"), MethodError);
+  EXPECT_THROW(parseMethod("psm+linear+linear"), MethodError);
+  EXPECT_THROW(parseMethod("PSM"), MethodError);
+}
+
+TEST(ParseMethodList, KeepsOrderAndRejectsEmptyOrDuplicateItems) {
+  const auto methods = parseMethodList("icp,psm+linear,ndt2d");
+  ASSERT_EQ(methods.size(), 3u);
+  EXPECT_EQ(toString(methods[0]), "icp");
+  EXPECT_EQ(toString(methods[1]), "psm+linear");
+  EXPECT_EQ(toString(methods[2]), "ndt2d");
+  EXPECT_THROW(parseMethodList("icp,,psm"), MethodError);
+  EXPECT_THROW(parseMethodList("icp,"), MethodError);
+  EXPECT_THROW(parseMethodList("psm,icp,psm"), MethodError);
+}
+
+TEST(DefaultMethods, AllPsmVariantsThenIcpAndIcpLinear) {
+  std::vector<std::string> names;
+  for (const auto& m : defaultMethods()) names.push_back(toString(m));
+  const std::vector<std::string> expected{"psm", "psm+linear", "psm+nearest", "psm+polynomial", "psm+cartesian",
+                                          "icp", "icp+linear"};
+  EXPECT_EQ(names, expected);
+}
+
+}  // namespace
+}  // namespace evaluation
+}  // namespace polarscan

@@ -1,0 +1,113 @@
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include <polarscan/common/scan_cloud.h>
+#include <polarscan/evaluation/method_runner.h>
+#include <polarscan/evaluation/metrics.h>
+#include <polarscan/simulation/ray_caster.h>
+
+namespace polarscan {
+namespace evaluation {
+namespace {
+
+using simulation::Disc;
+using simulation::Pose2;
+using simulation::WallSegment;
+
+/** A 8 m x 5 m room with a recess and two pillars: every direction is constrained. */
+simulation::Scene room() {
+  simulation::Scene scene;
+  const std::vector<Eigen::Vector2d> corners{{-3, -2}, {5, -2}, {5, 3}, {1, 3}, {1, 2.4}, {0, 2.4}, {0, 3}, {-3, 3}};
+  for (std::size_t i = 0; i < corners.size(); ++i)
+    scene.walls.push_back(WallSegment{corners[i], corners[(i + 1) % corners.size()]});
+  scene.discs.push_back(Disc{{2.5, 1.0}, 0.15});
+  scene.discs.push_back(Disc{{3.0, -1.0}, 0.2});
+  return scene;
+}
+
+ScanCloud cast(const simulation::Scene& scene, const Pose2& pose) {
+  ScanCloud cloud;
+  fromPolarScan(simulation::castScan(scene, pose, simulation::RangeSensor()), cloud);
+  return cloud;
+}
+
+
+class RunnerOnStaticRoom : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RunnerOnStaticRoom, RecoversASmallMotion) {
+  const Pose2 a{0.0, 0.0, 0.0};
+  const Pose2 b{0.12, -0.05, 3.0 * M_PI / 180.0};
+  const auto scene = room();
+  const ScanCloud reference = cast(scene, a), current = cast(scene, b);
+  const Pose2 t = simulation::relativePose(a, b);
+  MethodRunner runner(parseMethod(GetParam()));
+  const MatchOutcome out = runner.match(reference, current, Eigen::Vector3d::Zero());
+  ASSERT_TRUE(out.converged) << out.reason;
+  EXPECT_TRUE(out.reason.empty());
+  const PoseError e = poseError(out.pose, {t.x, t.y, t.theta});
+  EXPECT_LT(e.translation, 0.05) << GetParam() << " pose " << out.pose.transpose();
+  EXPECT_LT(e.rotation, 1.0 * M_PI / 180.0) << GetParam() << " pose " << out.pose.transpose();
+  EXPECT_GT(out.iterations, 0);
+  if (runner.getMethod().restore)
+    EXPECT_GT(out.restore_us, 0.0);
+  else
+    EXPECT_EQ(out.restore_us, 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, RunnerOnStaticRoom,
+                         ::testing::Values("psm", "psm+linear", "psm+cartesian", "icp", "icp2d", "ndt2d",
+                                           "icp+linear"));
+
+TEST(MethodRunner, GuessIsUsed) {
+  // A motion too large for ICP from zero succeeds from a guess near the truth.
+  const Pose2 a{0.0, 0.0, 0.0};
+  const Pose2 b{0.9, 0.3, 25.0 * M_PI / 180.0};
+  const auto scene = room();
+  const Pose2 t = simulation::relativePose(a, b);
+  MethodRunner runner(parseMethod("icp2d"));
+  const MatchOutcome out =
+      runner.match(cast(scene, a), cast(scene, b), Eigen::Vector3d(t.x + 0.05, t.y - 0.05, t.theta + 0.03));
+  ASSERT_TRUE(out.converged) << out.reason;
+  EXPECT_LT(poseError(out.pose, {t.x, t.y, t.theta}).translation, 0.05);
+}
+
+TEST(MethodRunner, EmptyScanFailsWithReasonAndFinitePose) {
+  ScanCloud empty;
+  ScanCloud nan_only;
+  nan_only.points.assign(181, pcl::PointXYZ(std::numeric_limits<float>::quiet_NaN(),
+                                            std::numeric_limits<float>::quiet_NaN(),
+                                            std::numeric_limits<float>::quiet_NaN()));
+  nan_only.width = 181;
+  nan_only.height = 1;
+  nan_only.is_dense = false;
+  const ScanCloud good = cast(room(), Pose2{});
+  for (const char* method : {"psm", "icp", "icp2d", "ndt2d", "psm+linear"}) {
+    MethodRunner runner(parseMethod(method));
+    for (const ScanCloud* bad : {&empty, &nan_only}) {
+      const MatchOutcome out = runner.match(good, *bad, Eigen::Vector3d(0.1, 0.2, 0.3));
+      EXPECT_FALSE(out.converged) << method;
+      EXPECT_FALSE(out.reason.empty()) << method;
+      EXPECT_TRUE(out.pose.allFinite()) << method;
+    }
+  }
+}
+
+TEST(MethodRunner, NonFiniteGuessFailsWithoutNaNPose) {
+  const ScanCloud good = cast(room(), Pose2{});
+  MethodRunner runner(parseMethod("icp"));
+  const MatchOutcome out = runner.match(good, good, Eigen::Vector3d(std::nan(""), 0.0, 0.0));
+  EXPECT_FALSE(out.converged);
+  EXPECT_FALSE(out.reason.empty());
+  EXPECT_TRUE(out.pose.allFinite());
+}
+
+TEST(PoseMatrix, RoundTrip) {
+  const Eigen::Vector3d pose(0.3, -1.2, 2.5);
+  EXPECT_TRUE(matrixToPose(poseToMatrix(pose)).isApprox(pose, 1e-6));
+}
+
+}  // namespace
+}  // namespace evaluation
+}  // namespace polarscan
