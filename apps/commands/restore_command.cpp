@@ -1,0 +1,171 @@
+// `polarscan restore`: scan restoration (Lee, Lee & Lee 2013, Section 3) of one scan, with an SVG figure (issue 3).
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+
+#include <polarscan/filters/scan_restoration.h>
+#include <polarscan/io/scan_pcd.h>
+
+#include "cli_options.h"
+#include "command_registry.h"
+#include "scan_files.h"
+#include "svg_writer.h"
+
+namespace po = boost::program_options;
+
+namespace polarscan {
+namespace apps {
+namespace {
+
+using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+
+Eigen::Vector2d xy(const pcl::PointXYZ& p) { return {p.x, p.y}; }
+
+/** \brief The filter as the options set it. \throws UsageError naming a bad option value. */
+ScanRestoration<pcl::PointXYZ> restorationFilter(const CommandLine& cl, const ScanGeometry& geometry) {
+  ScanRestoration<pcl::PointXYZ> filter;
+  try {
+    filter.setInterpolation(parseInterpolation(cl.get<std::string>("interpolation")));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--interpolation: ") + e.what());
+  }
+  try {
+    filter.setSegmentation(parseSegmentationMethod(cl.get<std::string>("segmentation")));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--segmentation: ") + e.what());
+  }
+  filter.setScanGeometry(geometry);
+  if (cl.has("lambda")) filter.setBreakpointAngle(cl.get<double>("lambda") * M_PI / 180.0);
+  if (cl.has("sigma")) filter.setRangeNoise(cl.get<double>("sigma"));
+  if (cl.has("distance")) filter.setBreakpointDistance(cl.get<double>("distance"));
+  if (cl.has("c1") || cl.has("c2"))
+    filter.setTargetSizeBounds(cl.has("c1") ? cl.get<double>("c1") : filter.getMinTargetFraction(),
+                               cl.has("c2") ? cl.get<double>("c2") : filter.getMaxTargetFraction());
+  if (cl.has("gradient")) filter.setGradientThreshold(cl.get<double>("gradient") * M_PI / 180.0);
+  filter.setResampleToBearingGrid(!cl.get<bool>("off-grid"));
+  try {
+    filter.getParameters().validate(geometry.angle_increment);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  return filter;
+}
+
+void printReport(const RestorationDiagnostics& d, const ScanGeometry& geometry) {
+  std::size_t returns = 0, breakpoints = 0, restored = 0;
+  for (const auto& s : d.segmentation.segments) returns += s.size();
+  for (const auto b : d.segmentation.breakpoint) breakpoints += b;
+  for (const auto r : d.restored) restored += r;
+  std::printf("beams %zu, returns %zu, segments %zu, breakpoints %zu, restored points %zu\n", geometry.beam_count,
+              returns, d.segmentation.segments.size(), breakpoints, restored);
+  if (!d.note.empty()) std::printf("note: %s\n", d.note.c_str());
+  std::printf("targets %zu\n", d.targets.size());
+  if (!d.targets.empty()) std::printf("  %-6s %-6s %-7s %s\n", "first", "last", "points", "reason");
+  for (const auto& t : d.targets)
+    std::printf("  %-6zu %-6zu %-7zu %s\n", t.first, t.last, t.last - t.first + 1, toString(t.reason));
+  std::printf("runs %zu\n", d.runs.size());
+  if (!d.runs.empty()) std::printf("  %-6s %-6s %-19s %-12s %s\n", "first", "last", "outcome", "used", "closure_m");
+  for (const auto& r : d.runs) {
+    const bool done = r.outcome == RunOutcome::kRestored;
+    std::printf("  %-6zu %-6zu %-19s %-12s %s\n", r.first, r.last, toString(r.outcome),
+                done ? toString(r.restoration.used) : "-",
+                done ? std::to_string(r.restoration.closure_error).c_str() : "-");
+  }
+}
+
+/** \brief The figure of the paper's Figures 3 and 13: points coloured by segment, breakpoints (x),
+  * targets (rings), restored points (red, joined to their anchors), the sensor, a 0.5 m grid. */
+void drawFigure(const std::string& path, const std::string& title, const Cloud& input, const Cloud& output,
+                const RestorationDiagnostics& d) {
+  std::vector<Eigen::Vector2d> all;
+  for (const auto& p : input) all.push_back(xy(p));
+  for (const auto& p : output) all.push_back(xy(p));
+  double extent = 1.0;
+  for (const auto& p : all)
+    if (p.allFinite()) extent = std::max(extent, p.cwiseAbs().maxCoeff());
+  SvgCanvas svg = SvgCanvas::fitting(all, 0.5, std::min(100.0, 1200.0 / (2.0 * extent)));
+  svg.grid(0.5);
+  svg.sensor({0.0, 0.0}, 0.0, "#000000");
+  const std::string restored_colour = "#d62728";
+  const auto& seg = d.segmentation;
+  for (std::size_t i = 0; i < input.size(); ++i) {
+    if (i < seg.segment_index.size() && seg.segment_index[i] >= 0)
+      svg.dot(xy(input[i]), 2.2, categoryColour(static_cast<std::size_t>(seg.segment_index[i])));
+    if (i < seg.breakpoint.size() && seg.breakpoint[i]) svg.cross(xy(input[i]), 3.5, "#000000", 1.0);
+  }
+  for (std::size_t t = 0; t < d.targets.size(); ++t) {
+    const auto& target = d.targets[t];
+    for (std::size_t i = target.first; i <= target.last && i < input.size(); ++i) svg.ring(xy(input[i]), 4.5, "#555555");
+    const std::size_t mid = (target.first + target.last) / 2;
+    if (mid < input.size())
+      svg.text(xy(input[mid]), "T" + std::to_string(t + 1) + " " + std::to_string(target.first) + "-" +
+                                   std::to_string(target.last) + " (" + toString(target.reason) + ")",
+               10.0, "#333333", 6.0, -6.0);
+  }
+  for (const auto& run : d.runs) {
+    if (run.outcome != RunOutcome::kRestored) continue;
+    std::vector<Eigen::Vector2d> chain;
+    for (std::size_t i = run.first == 0 ? 0 : run.first - 1; i <= run.last + 1 && i < output.size(); ++i)
+      chain.push_back(xy(output[i]));
+    svg.polyline(chain, restored_colour, 1.0);
+  }
+  for (std::size_t i = 0; i < output.size() && i < d.restored.size(); ++i)
+    if (d.restored[i]) svg.dot(xy(output[i]), 2.6, restored_colour);
+  svg.caption(10, 16, title, 13.0);
+  svg.caption(10, 32, "dots: segments (colours)   x: breakpoints   o: targets   red: restored   grid 0.5 m", 11.0, "#444");
+  svg.save(path);
+}
+
+int runRestore(const std::vector<std::string>& args) {
+  CommandLine cl("restore", "IN.pcd OUT.pcd [--interpolation linear|nearest|polynomial|cartesian] "
+                            "[--segmentation abd|distance] [--svg FIG.svg]",
+                 "Restores the parts of a scan hidden by moving obstacles (Lee, Lee & Lee 2013): segments the scan,\n"
+                 "computes its curvature function, picks restoration targets (small segments, Eq. 13, and runs\n"
+                 "between curvature-gradient peaks, Eq. 14) and interpolates them. Writes the restored scan (same\n"
+                 "beams, NaN kept for no return) and prints the segments, targets (beam index ranges and reason)\n"
+                 "and restored runs.");
+  cl.positional("IN.pcd", "scan to restore (PCD, one point per beam, NaN for no return)")
+      .positional("OUT.pcd", "restored scan to write");
+  cl.options()
+      ("interpolation", po::value<std::string>()->default_value("linear"),
+       "linear | nearest | polynomial (in the curvature function) | cartesian (Section 3.4)")
+      ("segmentation", po::value<std::string>()->default_value("abd"),
+       "abd (adaptive breakpoints, Eqs. 6-9) | distance (fixed threshold, Eq. 5)")
+      ("svg", po::value<std::string>(), "also draw the scan, its segments, breakpoints, targets and restored points")
+      ("binary", po::bool_switch(), "write OUT.pcd as binary PCD (default ASCII)")
+      ("lambda", po::value<double>(), "ABD angle lambda [deg] (default 10)")
+      ("sigma", po::value<double>(), "ABD range noise sigma [m] (default 0.01)")
+      ("distance", po::value<double>(), "distance threshold D of Eq. 5 [m] (default 0.1)")
+      ("c1", po::value<double>(), "smallest target segment, fraction of the beams (default 0.035)")
+      ("c2", po::value<double>(), "largest target segment, fraction of the beams (default 0.062)")
+      ("gradient", po::value<double>(), "curvature-gradient threshold p [deg] (default 30)")
+      ("off-grid", po::bool_switch(), "keep restored points where the interpolation puts them instead of on the\n"
+                                      "scan's bearings (PSM needs them on the bearings)");
+  if (!cl.parse(args)) return kExitOk;
+
+  const std::string in_path = cl.get<std::string>("IN.pcd");
+  const std::string out_path = cl.get<std::string>("OUT.pcd");
+  const ScanFile in = loadScanFile(in_path, "IN.pcd");
+  ScanRestoration<pcl::PointXYZ> filter = restorationFilter(cl, in.geometry);
+  Cloud::Ptr input(new Cloud(in.cloud));
+  filter.setInputCloud(input);
+  Cloud output;
+  filter.filter(output);
+  io::saveScanPCD(out_path, output, in.geometry, cl.get<bool>("binary"));
+  printReport(filter.getDiagnostics(), in.geometry);
+  if (cl.has("svg")) {
+    drawFigure(cl.get<std::string>("svg"),
+               in_path + ": " + cl.get<std::string>("interpolation") + " interpolation, " +
+                   cl.get<std::string>("segmentation") + " segmentation",
+               in.cloud, output, filter.getDiagnostics());
+  }
+  std::printf("wrote %s%s\n", out_path.c_str(), cl.has("svg") ? (" and " + cl.get<std::string>("svg")).c_str() : "");
+  return kExitOk;
+}
+
+}  // namespace
+
+POLARSCAN_COMMAND(restore, "restore the parts of a scan hidden by moving obstacles (Lee et al. 2013)", runRestore);
+
+}  // namespace apps
+}  // namespace polarscan

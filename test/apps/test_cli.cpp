@@ -1,0 +1,437 @@
+// Runs the `polarscan` binary as a user would and checks exit codes, messages, JSON and written files.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
+#include <gtest/gtest.h>
+
+#include <polarscan/io/scan_pcd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliResult {
+  int status = -1;  ///< exit status, or -1 when the process did not exit normally (a crash)
+  std::string out;
+  std::string err;
+};
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void writeFile(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+/** \brief An ASCII scan PCD with the polarscan geometry line; NaN ranges become NaN points. */
+std::string scanPcd(const std::vector<double>& ranges, double angle_min, double increment) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "# .PCD v0.7 - Point Cloud Data file format\n# polarscan angle_min=" << angle_min
+    << " angle_increment=" << increment << " beams=" << ranges.size()
+    << "\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH " << ranges.size()
+    << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << ranges.size() << "\nDATA ascii\n";
+  for (std::size_t i = 0; i < ranges.size(); ++i) {
+    const double b = angle_min + static_cast<double>(i) * increment;
+    if (std::isnan(ranges[i]))
+      s << "nan nan nan\n";
+    else
+      s << ranges[i] * std::cos(b) << " " << ranges[i] * std::sin(b) << " 0\n";
+  }
+  return s.str();
+}
+
+std::vector<fs::path> filesWithExtension(const fs::path& dir, const std::string& ext) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ext) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+/** \brief Rows of a tab-separated file (header included), fields split at tabs. */
+std::vector<std::vector<std::string>> readTsv(const fs::path& path) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty()) continue;
+    std::vector<std::string> fields;
+    std::istringstream s(line);
+    for (std::string f; std::getline(s, f, '\t');) fields.push_back(f);
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / ("polarscan_cli_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  /** \brief Runs `polarscan ARGS` (ARGS as shell words) with stdout and stderr captured. */
+  CliResult run(const std::string& args) const {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string command = std::string(POLARSCAN_CLI) + " " + args + " >" + out.string() + " 2>" + err.string();
+    const int raw = std::system(command.c_str());
+    CliResult r;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.out = readFile(out);
+    r.err = readFile(err);
+    return r;
+  }
+
+  /** \brief `polarscan simulate` into dir_/NAME; returns the truth rows (header first). */
+  std::vector<std::vector<std::string>> simulate(const std::string& name, const std::string& options) const {
+    const CliResult r = run("simulate --out " + (dir_ / name).string() + " " + options);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return readTsv(dir_ / name / "truth.tsv");
+  }
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  fs::path dir_;
+};
+
+/** \brief Parses one JSON object from the output; fails the test when it is not exactly one object. */
+boost::property_tree::ptree parseJson(const std::string& text) {
+  boost::property_tree::ptree tree;
+  std::istringstream in(text);
+  EXPECT_NO_THROW(boost::property_tree::read_json(in, tree)) << text;
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << "expected one line: " << text;
+  return tree;
+}
+
+// --- usage -----------------------------------------------------------------------------------------
+
+TEST_F(CliTest, NoArgumentsOrUnknownCommandIsBadUsage) {
+  EXPECT_EQ(run("").status, 2);
+  const CliResult r = run("frobnicate");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("unknown command 'frobnicate'"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, TopLevelHelpListsEveryCommand) {
+  const CliResult r = run("--help");
+  EXPECT_EQ(r.status, 0);
+  for (const char* cmd : {"match", "convert", "restore", "simulate"})
+    EXPECT_NE(r.out.find(std::string("  ") + cmd), std::string::npos) << cmd << " missing from:\n" << r.out;
+}
+
+TEST_F(CliTest, EveryCommandHasHelp) {
+  for (const std::string cmd : {"match", "convert", "restore", "simulate"}) {
+    const CliResult r = run(cmd + " --help");
+    EXPECT_EQ(r.status, 0) << cmd << ": " << r.err;
+    EXPECT_EQ(r.out.rfind("usage: polarscan " + cmd + " ", 0), 0u) << r.out;
+    EXPECT_NE(r.out.find("--help"), std::string::npos);
+  }
+}
+
+TEST_F(CliTest, BadUsageExitsTwoWithMessage) {
+  writeFile(dir_ / "a.pcd", scanPcd(std::vector<double>(11, 2.0), -0.5, 0.1));
+  const std::string a = path("a.pcd");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"match " + a, "missing argument CUR"},
+      {"match " + a + " " + a + " extra", "too many arguments"},
+      {"match " + a + " " + a + " --bogus", "--bogus"},
+      {"match " + a + " " + a + " --method sift", "sift"},
+      {"match " + a + " " + a + " --restore spline", "spline"},
+      {"match " + a + " " + a + " --guess 1,2", "--guess"},
+      {"match " + a + " " + a + " --guess 1,x,2", "--guess"},
+      {"simulate --out " + path("s") + " --pairs 0", "--pairs"},
+      {"simulate --out " + path("s") + " --pairs 2 --scenes moon", "moon"},
+      {"simulate --out " + path("s") + " --pairs 2 --sensor kinect", "kinect"},
+      {"simulate --pairs 2", "--out"},
+      {"convert --out " + path("c"), "INPUT"},
+      {"convert " + a + " --out " + path("c") + " --from xml", "--from"},
+      {"restore " + a, "OUT"},
+  };
+  for (const auto& c : cases) {
+    const CliResult r = run(c.first);
+    const std::string cmd = c.first.substr(0, c.first.find(' '));
+    EXPECT_EQ(r.status, 2) << c.first;
+    EXPECT_EQ(r.err.rfind("polarscan " + cmd + ": error: ", 0), 0u) << c.first << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.second), std::string::npos) << c.first << "\n" << r.err;
+  }
+}
+
+// --- match -----------------------------------------------------------------------------------------
+
+TEST_F(CliTest, MatchMissingFileExitsTwoNamingIt) {
+  writeFile(dir_ / "a.pcd", scanPcd(std::vector<double>(11, 2.0), -0.5, 0.1));
+  const CliResult r = run("match " + path("a.pcd") + " " + path("missing.pcd"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(path("missing.pcd")), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, MatchMalformedPcdExitsTwoNamingIt) {
+  writeFile(dir_ / "a.pcd", scanPcd(std::vector<double>(11, 2.0), -0.5, 0.1));
+  std::string truncated = scanPcd(std::vector<double>(11, 2.0), -0.5, 0.1);
+  truncated.resize(truncated.size() - 30);
+  writeFile(dir_ / "truncated.pcd", truncated);
+  writeFile(dir_ / "text.pcd", "this is not a point cloud\n");
+  for (const std::string bad : {"truncated.pcd", "text.pcd"}) {
+    const CliResult r = run("match " + path("a.pcd") + " " + path(bad) + " --method icp");
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find(path(bad)), std::string::npos) << r.err;
+  }
+}
+
+TEST_F(CliTest, NanOnlyPairDoesNotConverge) {
+  const double nan = std::nan("");
+  writeFile(dir_ / "nan.pcd", scanPcd(std::vector<double>(181, nan), -M_PI / 2, M_PI / 180));
+  for (const std::string method : {"psm", "icp"}) {
+    const CliResult r = run("match " + path("nan.pcd") + " " + path("nan.pcd") + " --json --method " + method);
+    EXPECT_EQ(r.status, 1) << method << ": " << r.err;
+    const auto json = parseJson(r.out);
+    EXPECT_EQ(json.get<std::string>("converged"), "false");
+    EXPECT_FALSE(json.get<std::string>("reason", "").empty()) << r.out;
+    EXPECT_TRUE(std::isfinite(json.get<double>("x")) && std::isfinite(json.get<double>("theta"))) << r.out;
+  }
+}
+
+/** \brief A noise-free static simulated pair: exit 0, every JSON key, the pose of CUR in REF's frame. */
+TEST_F(CliTest, GoodPairConvergesWithJsonKeysAndTruePose) {
+  const auto truth = simulate("sim", "--pairs 1 --seed 11 --scenes static --noise 0");
+  ASSERT_EQ(truth.size(), 2u);
+  const std::string id = truth[1][0];
+  const double dx = std::stod(truth[1][2]), dy = std::stod(truth[1][3]), dth = std::stod(truth[1][4]);
+  const std::string pair = path("sim/" + id + "_ref.pcd") + " " + path("sim/" + id + "_cur.pcd");
+  std::ostringstream guess;
+  guess.precision(17);
+  guess << dx << "," << dy << "," << dth;
+  // PSM from no guess (it converges from offsets of 0.5 m / 15 deg); ICP from the truth, which it must keep.
+  for (const std::string& options : std::vector<std::string>{"--method psm", "--method icp --guess " + guess.str()}) {
+    const CliResult r = run("match " + pair + " --json " + options);
+    EXPECT_EQ(r.status, 0) << options << ": " << r.out << r.err;
+    const auto json = parseJson(r.out);
+    for (const char* key : {"method", "x", "y", "theta", "converged", "iterations", "match_us"})
+      EXPECT_EQ(json.count(key), 1u) << key << " missing: " << r.out;
+    EXPECT_EQ(json.count("reason"), 0u) << r.out;
+    EXPECT_EQ(json.count("restore"), 0u) << r.out;
+    EXPECT_EQ(json.get<std::string>("method"), options.substr(9, 3));
+    EXPECT_EQ(json.get<std::string>("converged"), "true");
+    EXPECT_NEAR(json.get<double>("x"), dx, 0.02) << options;
+    EXPECT_NEAR(json.get<double>("y"), dy, 0.02) << options;
+    EXPECT_NEAR(json.get<double>("theta"), dth, 0.5 * M_PI / 180) << options;
+    EXPECT_GE(json.get<int>("iterations"), 1);
+    EXPECT_GT(json.get<double>("match_us"), 0.0);
+  }
+  const CliResult text = run("match " + pair);
+  EXPECT_EQ(text.status, 0);
+  for (const char* label : {"method ", "x ", "y ", "theta ", "converged ", "iterations ", "match_us "})
+    EXPECT_NE(("\n" + text.out).find(std::string("\n") + label), std::string::npos)
+        << label << " missing from:\n" << text.out;
+}
+
+TEST_F(CliTest, MatchWithRestoreReportsRestoration) {
+  const auto truth = simulate("sim", "--pairs 1 --seed 2 --scenes corridor");
+  ASSERT_EQ(truth.size(), 2u);
+  const std::string id = truth[1][0];
+  for (const std::string interpolation : {"linear", "nearest", "polynomial", "cartesian"}) {
+    const CliResult r = run("match " + path("sim/" + id + "_ref.pcd") + " " + path("sim/" + id + "_cur.pcd") +
+                            " --json --restore " + interpolation);
+    EXPECT_LE(r.status, 1) << r.err;
+    const auto json = parseJson(r.out);
+    EXPECT_EQ(json.get<std::string>("restore", ""), interpolation) << r.out;
+    EXPECT_GE(json.get<double>("restore_us", -1.0), 0.0) << r.out;
+    EXPECT_EQ(json.count("reason"), r.status == 1 ? 1u : 0u) << r.out;
+  }
+}
+
+// --- simulate --------------------------------------------------------------------------------------
+
+TEST_F(CliTest, SimulateIsDeterministicPerSeed) {
+  const std::string options = "--pairs 6 --seed 42 --noise 0.01";
+  const auto truth_a = simulate("a", options);
+  simulate("b", options);
+  const auto truth_c = simulate("c", "--pairs 6 --seed 43 --noise 0.01");
+
+  ASSERT_EQ(truth_a.size(), 7u);
+  EXPECT_EQ(truth_a[0], (std::vector<std::string>{"id", "family", "dx", "dy", "dtheta", "movers"}));
+  std::set<std::string> families;
+  for (std::size_t i = 1; i < truth_a.size(); ++i) {
+    ASSERT_EQ(truth_a[i].size(), 6u);
+    families.insert(truth_a[i][1]);
+    for (const char* side : {"_ref.pcd", "_cur.pcd"}) {
+      const fs::path file = dir_ / "a" / (truth_a[i][0] + side);
+      ASSERT_TRUE(fs::exists(file)) << file;
+      pcl::PointCloud<pcl::PointXYZ> cloud;
+      EXPECT_EQ(polarscan::io::loadScanPCD(file.string(), cloud).beam_count, 181u);
+    }
+  }
+  EXPECT_EQ(families.size(), 5u) << "six pairs should cover all five default families";
+
+  std::size_t compared = 0;
+  for (const auto& e : fs::directory_iterator(dir_ / "a")) {
+    EXPECT_EQ(readFile(e.path()), readFile(dir_ / "b" / e.path().filename())) << e.path().filename();
+    ++compared;
+  }
+  EXPECT_EQ(compared, 13u);
+  EXPECT_NE(readFile(dir_ / "a" / "truth.tsv"), readFile(dir_ / "c" / "truth.tsv"));
+}
+
+TEST_F(CliTest, SimulateFollowsSensorAndGridOptions) {
+  const std::vector<std::pair<std::string, std::size_t>> cases = {
+      {"--sensor utm30lx", 1081}, {"--sensor lms200-361", 361}, {"--beams 91 --fov 90", 91}};
+  for (const auto& c : cases) {
+    const std::string name = "s" + std::to_string(c.second);
+    const auto truth = simulate(name, "--pairs 1 --seed 1 --scenes office --binary " + c.first);
+    ASSERT_EQ(truth.size(), 2u) << c.first;
+    EXPECT_EQ(truth[1][1], "office");
+    pcl::PointCloud<pcl::PointXYZ> cloud;
+    const auto geometry = polarscan::io::loadScanPCD(path(name + "/" + truth[1][0] + "_ref.pcd"), cloud);
+    EXPECT_EQ(geometry.beam_count, c.second) << c.first;
+    EXPECT_NE(readFile(dir_ / name / (truth[1][0] + "_ref.pcd")).find("DATA binary"), std::string::npos);
+  }
+}
+
+// --- convert ---------------------------------------------------------------------------------------
+
+TEST_F(CliTest, ConvertCarmenExtractWritesOnePcdPerScan) {
+  const fs::path log = fs::path(POLARSCAN_DATA_DIR) / "mit-csail" / "mit-csail_extract.clf";
+  ASSERT_TRUE(fs::exists(log)) << log;
+  std::size_t scans = 0;
+  {
+    std::ifstream in(log);
+    for (std::string line; std::getline(in, line);)
+      for (const char* type : {"FLASER ", "ROBOTLASER1 ", "LASER_READING "}) scans += line.rfind(type, 0) == 0;
+  }
+  ASSERT_GT(scans, 0u);
+  const CliResult r = run("convert " + log.string() + " --out " + path("out"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto pcds = filesWithExtension(dir_ / "out", ".pcd");
+  EXPECT_EQ(pcds.size(), scans);
+  const auto index = readTsv(dir_ / "out" / "scans.tsv");
+  ASSERT_EQ(index.size(), scans + 1);
+  EXPECT_EQ(index[0][0], "file");
+  EXPECT_EQ(index[1][0], pcds.front().filename().string());
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  EXPECT_EQ(polarscan::io::loadScanPCD(pcds.front().string(), cloud).beam_count, 361u);
+}
+
+TEST_F(CliTest, ConvertRangesTextKeepsBeamsAndNoReturns) {
+  writeFile(dir_ / "scans.txt",
+            "# two scans of 5 beams, 45 degrees apart\n-1.5707963267948966 0.78539816339744828 0.1 10\n"
+            "1 2 nan 3 inf\n\n1 0.05 1 1 12\n");
+  const CliResult r = run("convert " + path("scans.txt") + " --out " + path("out"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto pcds = filesWithExtension(dir_ / "out", ".pcd");
+  ASSERT_EQ(pcds.size(), 2u);
+  const std::vector<std::vector<bool>> returns = {{true, true, false, true, false}, {true, false, true, true, false}};
+  for (std::size_t s = 0; s < 2; ++s) {
+    pcl::PointCloud<pcl::PointXYZ> cloud;
+    const auto geometry = polarscan::io::loadScanPCD(pcds[s].string(), cloud);
+    ASSERT_EQ(geometry.beam_count, 5u);
+    EXPECT_NEAR(geometry.angle_min, -M_PI / 2, 1e-12);
+    for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(std::isfinite(cloud[i].x), returns[s][i]) << s << "," << i;
+  }
+  pcl::PointCloud<pcl::PointXYZ> first;
+  polarscan::io::loadScanPCD(pcds[0].string(), first);
+  EXPECT_NEAR(first[1].x, 2.0 * std::cos(-M_PI / 4), 1e-5);
+  EXPECT_NEAR(first[1].y, 2.0 * std::sin(-M_PI / 4), 1e-5);
+}
+
+TEST_F(CliTest, ConvertRangesTextRejectsMalformedLines) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"-1.5 0.5 0.1\n1 2 3\n", ":1: header"},
+      {"-1.5 0.5 0.1 10\n1 2 3\n1 2\n", ":3: scan 1: expected 3 ranges"},
+      {"-1.5 0.5 0.1 10\n1 two 3\n", ":2: field 2"},
+      {"-1.5 -0.5 0.1 10\n1 2 3\n", ":1: header: angle_increment"},
+  };
+  for (const auto& c : cases) {
+    writeFile(dir_ / "bad.txt", c.first);
+    const CliResult r = run("convert " + path("bad.txt") + " --out " + path("out"));
+    EXPECT_EQ(r.status, 2) << c.first;
+    EXPECT_NE(r.err.find(path("bad.txt") + c.second), std::string::npos) << r.err;
+  }
+}
+
+TEST_F(CliTest, ConvertPcdAsciiBinaryRoundTripIsExact) {
+  const auto truth = simulate("sim", "--pairs 1 --seed 5");
+  const std::string ascii = path("sim/" + truth[1][0] + "_cur.pcd");
+  ASSERT_EQ(run("convert " + ascii + " --out " + path("b.pcd") + " --binary").status, 0);
+  ASSERT_EQ(run("convert " + path("b.pcd") + " --out " + path("a.pcd")).status, 0);
+  EXPECT_NE(readFile(dir_ / "b.pcd").find("DATA binary"), std::string::npos);
+  EXPECT_EQ(readFile(dir_ / "a.pcd"), readFile(ascii));
+}
+
+TEST_F(CliTest, ConvertBagWritesOnePcdPerLaserScan) {
+  const fs::path bag = fs::path(POLARSCAN_SHARED_DATA_DIR) / "leg_tracker_people" / "demo_stationary_simple_environment.bag";
+  if (!fs::exists(bag)) GTEST_SKIP() << "shared data absent: " << bag;
+  const CliResult r = run("convert --bag " + bag.string() + " --topic /scan --limit 3 --out " + path("out"));
+  if (r.status == 2 && r.err.find("cannot read ROS bags") != std::string::npos)
+    GTEST_SKIP() << "this build has no ROS bag support";
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto pcds = filesWithExtension(dir_ / "out", ".pcd");
+  ASSERT_EQ(pcds.size(), 3u);
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  EXPECT_EQ(polarscan::io::loadScanPCD(pcds[0].string(), cloud).beam_count, 512u);  // the bag's README
+  EXPECT_EQ(readTsv(dir_ / "out" / "scans.tsv").size(), 4u);
+
+  const CliResult wrong = run("convert --bag " + bag.string() + " --topic /nothing --out " + path("out2"));
+  EXPECT_EQ(wrong.status, 2);
+  EXPECT_NE(wrong.err.find("/nothing"), std::string::npos) << wrong.err;
+}
+
+// --- restore ---------------------------------------------------------------------------------------
+
+/** \brief A wall 2 m ahead with a person's leg (a 7 cm half-width bump at 1.2 m) in front of it. */
+std::vector<double> occludedWall(std::size_t beams, double increment) {
+  std::vector<double> ranges(beams);
+  for (std::size_t i = 0; i < beams; ++i) {
+    const double b = -M_PI / 2 + static_cast<double>(i) * increment;
+    ranges[i] = std::abs(std::cos(b)) > 0.3 ? 2.0 / std::cos(b) : std::nan("");
+    if (ranges[i] > 8.0) ranges[i] = std::nan("");
+    if (std::abs(b - 0.2) < 0.06) ranges[i] = 1.2;
+  }
+  return ranges;
+}
+
+TEST_F(CliTest, RestoreWritesScanWithSameBeamsAndSvg) {
+  const std::size_t beams = 181;
+  const double increment = M_PI / 180;
+  writeFile(dir_ / "in.pcd", scanPcd(occludedWall(beams, increment), -M_PI / 2, increment));
+  for (const std::string options : {"", "--interpolation cartesian --segmentation distance", "--interpolation polynomial"}) {
+    const CliResult r = run("restore " + path("in.pcd") + " " + path("out.pcd") + " --svg " + path("fig.svg") + " " + options);
+    ASSERT_EQ(r.status, 0) << options << ": " << r.err;
+    pcl::PointCloud<pcl::PointXYZ> cloud;
+    const auto geometry = polarscan::io::loadScanPCD(path("out.pcd"), cloud);
+    EXPECT_EQ(geometry.beam_count, beams);
+    EXPECT_EQ(cloud.size(), beams);
+    EXPECT_NE(r.out.find("target"), std::string::npos) << r.out;
+    const std::string svg = readFile(dir_ / "fig.svg");
+    EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
+    EXPECT_NE(svg.find("</svg>"), std::string::npos);
+    fs::remove(dir_ / "out.pcd");
+    fs::remove(dir_ / "fig.svg");
+  }
+}
+
+TEST_F(CliTest, RestoreBadInputExitsTwo) {
+  writeFile(dir_ / "in.pcd", scanPcd(occludedWall(181, M_PI / 180), -M_PI / 2, M_PI / 180));
+  EXPECT_EQ(run("restore " + path("missing.pcd") + " " + path("out.pcd")).status, 2);
+  EXPECT_EQ(run("restore " + path("in.pcd") + " " + path("out.pcd") + " --interpolation cubic").status, 2);
+  EXPECT_EQ(run("restore " + path("in.pcd") + " " + path("out.pcd") + " --segmentation kmeans").status, 2);
+  EXPECT_FALSE(fs::exists(dir_ / "out.pcd"));
+}
+
+}  // namespace
