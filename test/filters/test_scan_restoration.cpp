@@ -8,7 +8,7 @@
 #include <pcl/point_types.h>
 
 #include <polarscan/common/scan_cloud.h>
-#include <polarscan/filters/scan_restoration.h>
+#include <polarscan/filters/impl/scan_restoration.hpp>  // for PointXYZL, which the library does not instantiate
 #include <polarscan/filters/target_size_bounds.h>
 
 #include "restoration_scenes.h"
@@ -381,6 +381,26 @@ TEST(ScanRestorationLayout, OtherFieldsAreKeptAndDroppedBeamsComeBackAsNaN) {
     if (std::isfinite(out[k].x)) {
       EXPECT_EQ(out[k].intensity, static_cast<float>(k));
     }
+  }
+}
+
+TEST(ScanRestorationInterface, OtherPointTypesThroughTheImplHeader) {
+  simulation::Scene scene = test::wallScene(4.0);
+  test::addPerson(scene, 1.0, 5 * kDeg);
+  const PolarScan scan = simulation::castScan(scene, simulation::Pose2{}, simulation::RangeSensor{});
+  pcl::PointCloud<pcl::PointXYZL>::Ptr in(new pcl::PointCloud<pcl::PointXYZL>);
+  fromPolarScan(scan, *in);
+  for (auto& p : *in) p.label = 7;
+  ScanRestoration<pcl::PointXYZL> f;
+  f.setInputCloud(in);
+  pcl::PointCloud<pcl::PointXYZL> out;
+  f.filter(out);
+  ASSERT_EQ(out.size(), in->size());
+  EXPECT_FALSE(f.getDiagnostics().runs.empty());
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    if (!std::isfinite(out[k].x)) continue;
+    EXPECT_EQ(out[k].label, 7u);
+    EXPECT_NEAR(out[k].x, 4.0, 0.03);
   }
 }
 
