@@ -14,6 +14,31 @@ double wrapAngle(double angle) {
   return a;
 }
 
+double directionAngle(const Eigen::Vector2d& v) {
+  const double ax = std::abs(v.x());
+  const double ay = std::abs(v.y());
+  if (!(ax > 0.0 || ay > 0.0) || !std::isfinite(ax) || !std::isfinite(ay)) return std::atan2(v.y(), v.x());
+  const bool steep = ay > ax;
+  double t = steep ? ax / ay : ay / ax;  // [0, 1]
+  double offset = 0.0;
+  constexpr double kTan15 = 0.26794919243112270;  // tan(pi / 12)
+  constexpr double kSqrt3 = 1.7320508075688772;
+  if (t > kTan15) {  // atan t = pi/6 + atan((sqrt3 t - 1) / (sqrt3 + t)), the argument back in [-tan15, tan15]
+    t = (kSqrt3 * t - 1.0) / (kSqrt3 + t);
+    offset = M_PI / 6.0;
+  }
+  // Taylor series of atan to t^23: the next term is below 2e-16 for |t| <= tan 15 deg.
+  static constexpr double kCoefficients[12] = {1.0,        -1.0 / 3,  1.0 / 5,  -1.0 / 7,  1.0 / 9,  -1.0 / 11,
+                                               1.0 / 13, -1.0 / 15, 1.0 / 17, -1.0 / 19, 1.0 / 21, -1.0 / 23};
+  const double t2 = t * t;
+  double series = kCoefficients[11];
+  for (int k = 10; k >= 0; --k) series = series * t2 + kCoefficients[k];
+  double a = offset + t * series;
+  if (steep) a = M_PI / 2.0 - a;
+  if (v.x() < 0.0) a = M_PI - a;
+  return v.y() < 0.0 ? -a : a;
+}
+
 void computeCurvatureFunction(const ScanPoints& points, const ScanSegmentation& segmentation,
                               double length_tolerance, CurvatureFunction& out) {
   if (!(length_tolerance > 0.0) || !std::isfinite(length_tolerance))
@@ -37,7 +62,7 @@ void computeCurvatureFunction(const ScanPoints& points, const ScanSegmentation& 
         ++end;
       out.maximum_length[i] = static_cast<int>(end - i);
       const Eigen::Vector2d chord = points[end] - points[i];  // Eq. (11), its sums telescoped
-      out.value[i] = std::atan2(chord.y(), chord.x());
+      out.value[i] = directionAngle(chord);
     }
     out.maximum_length[s.last] = out.maximum_length[s.last - 1];
     out.value[s.last] = out.value[s.last - 1];  // g_N = g_{N-1}
@@ -55,7 +80,7 @@ double backwardCurvature(const ScanPoints& points, const ScanSegmentation& segme
   std::size_t start = i - 1;
   while (start > first && s[i] - s[start - 1] < (points[i] - points[start - 1]).norm() + length_tolerance) --start;
   const Eigen::Vector2d chord = points[i] - points[start];
-  return std::atan2(chord.y(), chord.x());
+  return directionAngle(chord);
 }
 
 }  // namespace polarscan

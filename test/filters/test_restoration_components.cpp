@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include <polarscan/filters/bearing_resampling.h>
 #include <polarscan/filters/curvature_function.h>
@@ -168,6 +169,21 @@ TEST(CurvatureFunction, AllFourQuadrantsAndWrappedGradient) {
   EXPECT_NEAR(wrapAngle(M_PI), M_PI, 1e-15);
   EXPECT_NEAR(wrapAngle(-M_PI), M_PI, 1e-15);
   EXPECT_NEAR(wrapAngle(3 * M_PI / 2), -M_PI / 2, 1e-12);
+}
+
+TEST(CurvatureFunction, DirectionAngleMatchesAtan2) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  double worst = 0.0;
+  for (int k = 0; k < 100000; ++k) {
+    const Eigen::Vector2d v(u(rng) * std::pow(10.0, 3 * u(rng)), u(rng) * std::pow(10.0, 3 * u(rng)));
+    worst = std::max(worst, std::abs(directionAngle(v) - std::atan2(v.y(), v.x())));
+  }
+  EXPECT_LT(worst, 1e-15 * 4);
+  EXPECT_DOUBLE_EQ(directionAngle({-1.0, 0.0}), M_PI);
+  EXPECT_DOUBLE_EQ(directionAngle({0.0, -2.0}), -M_PI / 2);
+  EXPECT_DOUBLE_EQ(directionAngle({1.0, 1.0}), M_PI / 4);
+  EXPECT_EQ(directionAngle({0.0, 0.0}), 0.0);
 }
 
 TEST(CurvatureFunction, NeverCrossesASegmentAndLeavesOnePointSegmentsUndefined) {
