@@ -39,14 +39,25 @@ void ScanRestoration<PointT>::applyFilter(PointCloud& output) {
   PointT blank{};
   blank.x = blank.y = blank.z = nan;
   for (std::size_t i = 0; i < n; ++i) output[i] = blank;
-  // Each input return goes back to its beam (as toPolarScan placed it), keeping its other fields.
-  const double window_start = geometry.angle_min - 0.5 * geometry.angle_increment;
-  for (const PointT& p : in.points) {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
-    double bearing = std::atan2(static_cast<double>(p.y), static_cast<double>(p.x));
-    bearing -= 2.0 * M_PI * std::floor((bearing - window_start) / (2.0 * M_PI));
-    const long beam = geometry.beamIndex(bearing);
-    if (beam >= 0) output[static_cast<std::size_t>(beam)] = p;
+  // Each input return goes back to its beam (as toPolarScan placed it), keeping its other fields. When
+  // the cloud already holds one point per beam with returns exactly where the scan has them, toPolarScan's
+  // monotonic, one-per-beam placement makes point i beam i.
+  const auto isPointReturn = [](const PointT& p) { return std::isfinite(p.x) && std::isfinite(p.y); };
+  bool one_per_beam = in.size() == n;
+  for (std::size_t i = 0; one_per_beam && i < n; ++i)
+    one_per_beam = isPointReturn(in[i]) == isReturn(restored[i]);
+  if (one_per_beam) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (isPointReturn(in[i])) output[i] = in[i];
+  } else {
+    const double window_start = geometry.angle_min - 0.5 * geometry.angle_increment;
+    for (const PointT& p : in.points) {
+      if (!isPointReturn(p)) continue;
+      double bearing = std::atan2(static_cast<double>(p.y), static_cast<double>(p.x));
+      bearing -= 2.0 * M_PI * std::floor((bearing - window_start) / (2.0 * M_PI));
+      const long beam = geometry.beamIndex(bearing);
+      if (beam >= 0) output[static_cast<std::size_t>(beam)] = p;
+    }
   }
   const std::vector<std::uint8_t>& is_restored = restorer_.getDiagnostics().restored;
   for (std::size_t i = 0; i < n; ++i) {
