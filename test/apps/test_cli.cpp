@@ -88,9 +88,12 @@ class CliTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   /** \brief Runs `polarscan ARGS` (ARGS as shell words) with stdout and stderr captured. */
-  CliResult run(const std::string& args) const {
+  CliResult run(const std::string& args) const { return shell(std::string(POLARSCAN_CLI) + " " + args); }
+
+  /** \brief Runs a shell command with stdout and stderr captured. */
+  CliResult shell(const std::string& command_line) const {
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string command = std::string(POLARSCAN_CLI) + " " + args + " >" + out.string() + " 2>" + err.string();
+    const std::string command = command_line + " >" + out.string() + " 2>" + err.string();
     const int raw = std::system(command.c_str());
     CliResult r;
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -183,16 +186,28 @@ TEST_F(CliTest, MatchMissingFileExitsTwoNamingIt) {
 }
 
 TEST_F(CliTest, MatchMalformedPcdExitsTwoNamingIt) {
-  writeFile(dir_ / "a.pcd", scanPcd(std::vector<double>(11, 2.0), -0.5, 0.1));
-  std::string truncated = scanPcd(std::vector<double>(11, 2.0), -0.5, 0.1);
-  truncated.resize(truncated.size() - 30);
-  writeFile(dir_ / "truncated.pcd", truncated);
+  const std::string good = scanPcd(std::vector<double>(11, 2.0), -0.5, 0.1);
+  writeFile(dir_ / "a.pcd", good);
+  std::size_t cut = good.size() - 1;  // drop the last three point lines
+  for (int k = 0; k < 3; ++k) cut = good.rfind('\n', cut - 1);
+  writeFile(dir_ / "missing_lines.pcd", good.substr(0, cut + 1));
   writeFile(dir_ / "text.pcd", "this is not a point cloud\n");
-  for (const std::string bad : {"truncated.pcd", "text.pcd"}) {
+  writeFile(dir_ / "empty.pcd", "");
+  for (const std::string bad : {"missing_lines.pcd", "text.pcd", "empty.pcd"}) {
     const CliResult r = run("match " + path("a.pcd") + " " + path(bad) + " --method icp");
     EXPECT_EQ(r.status, 2) << bad << ": " << r.err;
     EXPECT_NE(r.err.find(path(bad)), std::string::npos) << r.err;
   }
+}
+
+/** \brief The last point cut in the middle of its line: PCL's reader only warns and keeps a partial point. */
+TEST_F(CliTest, MatchPcdTruncatedInsideALineExitsTwo) {
+  const std::string good = scanPcd(std::vector<double>(11, 2.0), -0.5, 0.1);
+  writeFile(dir_ / "a.pcd", good);
+  writeFile(dir_ / "cut.pcd", good.substr(0, good.size() - 30));
+  const CliResult r = run("match " + path("a.pcd") + " " + path("cut.pcd") + " --method icp");
+  EXPECT_EQ(r.status, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find(path("cut.pcd")), std::string::npos) << r.err;
 }
 
 TEST_F(CliTest, NanOnlyPairDoesNotConverge) {
@@ -390,6 +405,30 @@ TEST_F(CliTest, ConvertBagWritesOnePcdPerLaserScan) {
   const CliResult wrong = run("convert --bag " + bag.string() + " --topic /nothing --out " + path("out2"));
   EXPECT_EQ(wrong.status, 2);
   EXPECT_NE(wrong.err.find("/nothing"), std::string::npos) << wrong.err;
+}
+
+// --- scripts/main-job.sh ----------------------------------------------------------------------------
+
+TEST_F(CliTest, MainJobPrintsEveryPairAndMethodBesideTheTruth) {
+  const fs::path repo = fs::path(POLARSCAN_DATA_DIR).parent_path();
+  const auto truth = readTsv(repo / "data" / "mit-csail" / "pairs" / "truth.tsv");
+  ASSERT_GT(truth.size(), 1u);
+  const CliResult r = shell("POLARSCAN=" + std::string(POLARSCAN_CLI) + " bash " + (repo / "scripts" / "main-job.sh").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (std::size_t i = 1; i < truth.size(); ++i) {
+    for (const std::string method : {"psm", "psm+linear", "icp"}) {
+      const std::string row_start = "\n" + truth[i][0] + std::string(16 - truth[i][0].size() + 1, ' ') + method + " ";
+      const auto at = r.out.find(row_start);
+      ASSERT_NE(at, std::string::npos) << row_start << " missing from:\n" << r.out;
+      std::istringstream row(r.out.substr(at + 1, r.out.find('\n', at + 1) - at - 1));
+      std::string id, label;
+      double x, y, th, true_x, true_y, true_th;
+      row >> id >> label >> x >> y >> th >> true_x >> true_y >> true_th;
+      EXPECT_NEAR(true_x, std::stod(truth[i][2]), 1e-4) << id;
+      EXPECT_NEAR(true_y, std::stod(truth[i][3]), 1e-4) << id;
+      EXPECT_NEAR(true_th, std::stod(truth[i][4]) * 180 / M_PI, 1e-3) << id;
+    }
+  }
 }
 
 // --- restore ---------------------------------------------------------------------------------------
