@@ -5,7 +5,7 @@
 // the identity guess. Every match sets a new target (PSM preprocesses it, ICP builds its kd-tree), so the
 // numbers are per scan pair; "cached_target" keeps the target (scan-to-keyframe use). ICP runs with
 // PCL's default parameters on the NaN-free clouds. The summary printed at the end gives the median time
-// per match and the ICP / PSM ratio.
+// (CPU time: the machine is shared) per match and the ICP / PSM ratio.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -131,12 +131,12 @@ class SummaryReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& run : runs)
       if (run.run_type == Run::RT_Aggregate && run.aggregate_name == "median")
-        median_us_[run.run_name.str()] = run.GetAdjustedRealTime();
+        median_us_[run.run_name.function_name + "/" + run.run_name.args] = run.GetAdjustedCPUTime();
     ConsoleReporter::ReportRuns(runs);
   }
   void Finalize() override {
     ConsoleReporter::Finalize();
-    std::cout << "\nSummary (median per match, new target every match unless cached):\n";
+    std::cout << "\nSummary (median CPU time per match, new target every match unless cached):\n";
     for (const char* beams : {"181", "1081"}) {
       const double psm = median_us_["BM_Psm/" + std::string(beams)];
       const double cached = median_us_["BM_PsmCachedTarget/" + std::string(beams)];

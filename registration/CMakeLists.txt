@@ -10,3 +10,8 @@ polarscan_add_library(registration
     src/polar_scan_matcher.cpp
     src/polar_scan_matching.cpp
   DEPENDS polarscan::common pcl_registration pcl_search pcl_kdtree pcl_common Eigen3::Eigen)
+# sqrt never sees a negative argument in the inner loops; without errno they vectorise.
+target_compile_options(polarscan_registration PRIVATE -fno-math-errno)
+# The orientation search sums thousands of |differences| per shift: let those float sums reassociate.
+set_source_files_properties(src/psm_orientation_step.cpp PROPERTIES
+  COMPILE_OPTIONS "-fassociative-math;-fno-signed-zeros;-fno-trapping-math")

@@ -6,11 +6,44 @@
 
 namespace polarscan {
 
+namespace {
+
+/** \brief Median of five values (a selection network of min/max, no branches). */
+float medianOfFive(float a, float b, float c, float d, float e) {
+  const auto sort2 = [](float& x, float& y) {
+    const float lo = std::min(x, y);
+    y = std::max(x, y);
+    x = lo;
+  };
+  sort2(a, b);
+  sort2(d, e);
+  sort2(a, d);  // a is now the smallest of a, b, d, e: not the median
+  sort2(b, e);  // e is now the largest of b, d, e (and a): not the median
+  // The median of five is the median of b, c, d.
+  sort2(b, c);
+  sort2(c, d);
+  sort2(b, c);
+  return c;
+}
+
+}  // namespace
+
 void medianFilterRanges(const std::vector<float>& in, int window, std::vector<float>& out) {
   const long n = static_cast<long>(in.size());
   out.resize(in.size());
-  const long half = std::max(0, window / 2);
   const float inf = std::numeric_limits<float>::infinity();
+  if (window == 5 && n >= 2) {  // the reference width, the common case
+    const auto at = [&](long k) {
+      const float r = in[static_cast<std::size_t>(std::clamp(k, 0L, n - 1))];
+      return std::isfinite(r) ? r : inf;
+    };
+    for (long i = 0; i < n; ++i) {
+      const float median = medianOfFive(at(i - 2), at(i - 1), at(i), at(i + 1), at(i + 2));
+      out[static_cast<std::size_t>(i)] = std::isfinite(median) ? median : std::numeric_limits<float>::quiet_NaN();
+    }
+    return;
+  }
+  const long half = std::max(0, window / 2);
   float buffer[16];
   for (long i = 0; i < n; ++i) {
     long count = 0;

@@ -18,28 +18,6 @@ void BeamTable::build(const ScanGeometry& g) {
   }
 }
 
-float fastAtan2(float y, float x) {
-  const float ax = std::abs(x);
-  const float ay = std::abs(y);
-  const float big = std::max(ax, ay);
-  const float small = std::min(ax, ay);
-  const float a = big > 0.0f ? small / big : 0.0f;
-  const float s = a * a;
-  // A&S 4.4.49 on [0, 1], |error| <= 2e-8 in exact arithmetic.
-  float p = 0.0028662257f;
-  p = p * s - 0.0161657367f;
-  p = p * s + 0.0429096138f;
-  p = p * s - 0.0752896400f;
-  p = p * s + 0.1065626393f;
-  p = p * s - 0.1420889944f;
-  p = p * s + 0.1999355085f;
-  p = p * s - 0.3333314528f;
-  float t = a + a * s * p;
-  t = ay > ax ? static_cast<float>(M_PI_2) - t : t;
-  t = x < 0.0f ? static_cast<float>(M_PI) - t : t;
-  return y < 0.0f ? -t : t;
-}
-
 void projectScan(const PreprocessedScan& current, const BeamTable& current_beams, const Eigen::Vector3d& pose,
                  const ScanGeometry& reference, ProjectedScan& out) {
   const std::size_t n = current.range.size();
@@ -59,13 +37,15 @@ void projectScan(const PreprocessedScan& current, const BeamTable& current_beams
   const float* r = current.range.data();
   const float* c = current_beams.cos.data();
   const float* s = current_beams.sin.data();
+  float* out_range = out.range.data();
+  float* out_index = out.index.data();
+  // Branch-free over all beams so the loop vectorises; invalid beams give values that are never read.
   for (std::size_t i = 0; i < n; ++i) {
-    if (!current.valid[i]) continue;  // never read for invalid beams
     const float x = r[i] * c[i], y = r[i] * s[i];
     const float px = ct * x - st * y + tx;  // Eq. (1)
     const float py = st * x + ct * y + ty;
-    out.range[i] = std::sqrt(px * px + py * py);
-    out.index[i] = fastAtan2(py, px) * to_index + index_offset;  // Eq. (2)
+    out_range[i] = std::sqrt(px * px + py * py);
+    out_index[i] = fastAtan2(py, px) * to_index + index_offset;  // Eq. (2)
   }
 }
 

@@ -125,10 +125,10 @@ PsmResult PolarScanMatcher::match(const PolarScan& current, const Eigen::Vector3
       fillMasked(resampled_.range, [this](std::size_t j) { return resampled_.flags[j] == 0; }, current_masked_);
       OrientationSearchOptions search = orientation_options;
       search.window = first_orientation ? m.orientation_window : m.orientation_refine_window;
-      OrientationStep step = searchOrientation(reference_masked_, current_masked_, search, orientation_errors_);
+      OrientationStep step = searchOrientation(reference_masked_, current_masked_, search, orientation_scratch_);
       if (step.found && step.at_edge && search.window < m.orientation_window) {
         search.window = m.orientation_window;
-        step = searchOrientation(reference_masked_, current_masked_, search, orientation_errors_);
+        step = searchOrientation(reference_masked_, current_masked_, search, orientation_scratch_);
       }
       first_orientation = false;
       if (!step.found) {

@@ -51,10 +51,10 @@ PsmConfig withDefaults(PsmConfig c, const SensorDefaults& d) {
   return c;
 }
 
-void require(bool ok, const char* field, const std::string& range, double value) {
+void require(bool ok, const char* field, const char* range, double value) {
   if (!ok)
     throw std::invalid_argument(std::string("PSM parameter ") + field + " = " + std::to_string(value) +
-                                " is out of range (" + range + ")");
+                                " is out of range (" + std::string(range) + ")");
 }
 
 }  // namespace

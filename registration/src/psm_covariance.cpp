@@ -25,29 +25,37 @@ void estimateSurfaceNormals(const PreprocessedScan& reference, const BeamTable& 
                             std::vector<Eigen::Vector2f>& normals) {
   const long n = static_cast<long>(reference.range.size());
   normals.assign(reference.range.size(), Eigen::Vector2f::Zero());
+  // Prefix sums of x, y, xx, xy, yy make each window's line fit O(1).
+  std::vector<Eigen::Matrix<double, 5, 1>> prefix(reference.range.size() + 1, Eigen::Matrix<double, 5, 1>::Zero());
+  for (long k = 0; k < n; ++k) {
+    Eigen::Matrix<double, 5, 1> m = Eigen::Matrix<double, 5, 1>::Zero();
+    if (reference.segment[static_cast<std::size_t>(k)] != 0) {
+      const Eigen::Vector2f p = beamPoint(reference, reference_beams, k);
+      m << p.x(), p.y(), p.x() * p.x(), p.x() * p.y(), p.y() * p.y();
+    }
+    prefix[static_cast<std::size_t>(k + 1)] = prefix[static_cast<std::size_t>(k)] + m;
+  }
+  const float span2 = static_cast<float>(span * span);
   for (long j = 0; j < n; ++j) {
     const int seg = reference.segment[static_cast<std::size_t>(j)];
     if (seg == 0) continue;
     long lo = j, hi = j;
     const auto inSegment = [&](long k) { return k >= 0 && k < n && reference.segment[static_cast<std::size_t>(k)] == seg; };
     while (hi - lo < 2 * kMaxNormalHalfWidth && (inSegment(lo - 1) || inSegment(hi + 1)) &&
-           (hi - lo < 2 || (beamPoint(reference, reference_beams, hi) - beamPoint(reference, reference_beams, lo)).norm() < span)) {
+           (hi - lo < 2 ||
+            (beamPoint(reference, reference_beams, hi) - beamPoint(reference, reference_beams, lo)).squaredNorm() < span2)) {
       if (inSegment(lo - 1)) --lo;
       if (inSegment(hi + 1)) ++hi;
     }
     if (hi - lo < 2) continue;
-    Eigen::Vector2f mean = Eigen::Vector2f::Zero();
-    for (long k = lo; k <= hi; ++k) mean += beamPoint(reference, reference_beams, k);
-    mean /= static_cast<float>(hi - lo + 1);
-    float sxx = 0, sxy = 0, syy = 0;
-    for (long k = lo; k <= hi; ++k) {
-      const Eigen::Vector2f d = beamPoint(reference, reference_beams, k) - mean;
-      sxx += d.x() * d.x();
-      sxy += d.x() * d.y();
-      syy += d.y() * d.y();
-    }
-    const float direction = 0.5f * std::atan2(2.0f * sxy, sxx - syy);  // principal axis of the neighbours
-    normals[static_cast<std::size_t>(j)] = Eigen::Vector2f(-std::sin(direction), std::cos(direction));
+    const Eigen::Matrix<double, 5, 1> m =
+        prefix[static_cast<std::size_t>(hi + 1)] - prefix[static_cast<std::size_t>(lo)];
+    const double count = static_cast<double>(hi - lo + 1);
+    const double mx = m(0) / count, my = m(1) / count;
+    const double sxx = m(2) / count - mx * mx, sxy = m(3) / count - mx * my, syy = m(4) / count - my * my;
+    const double direction = 0.5 * std::atan2(2.0 * sxy, sxx - syy);  // principal axis of the neighbours
+    normals[static_cast<std::size_t>(j)] =
+        Eigen::Vector2f(static_cast<float>(-std::sin(direction)), static_cast<float>(std::cos(direction)));
   }
 }
 

@@ -8,7 +8,12 @@ namespace polarscan {
 
 namespace {
 
-/** \brief Sum of |cur[i] - ref[i + d]| and count over the bearings usable in both (vectorisable). */
+/** Coarse pass: bearings kept (about), and shifts per stride needed before it is worth it. */
+constexpr long kCoarseBearings = 256;
+constexpr long kCoarseShiftsPerStride = 8;
+
+/** \brief Sum of |cur[i] - ref[i + d]| and count over the bearings usable in both.
+  * (This file is compiled with reassociable float math so that these sums vectorise.) */
 void shiftError(const MaskedRanges& reference, const MaskedRanges& current, long d, float& sum, float& count) {
   const long n = static_cast<long>(reference.range.size());
   const long lo = d < 0 ? -d : 0;
@@ -25,6 +30,33 @@ void shiftError(const MaskedRanges& reference, const MaskedRanges& current, long
   }
   sum = s;
   count = c;
+}
+
+/** \brief The best shift d in [from, to] of arrays holding every `scale`-th bearing; e(d) is stored in
+  * errors[d * scale + w] and counts as scale times its bearings. Returns the index into errors, or -1. */
+long bestShift(const MaskedRanges& reference, const MaskedRanges& current, long from, long to, long scale, long w,
+               std::size_t min_common, std::vector<double>& errors) {
+  long best = -1;
+  for (long d = from; d <= to; ++d) {
+    float sum = 0.0f, count = 0.0f;
+    shiftError(reference, current, d, sum, count);
+    if (count <= 0.0f || count * static_cast<float>(scale) < static_cast<float>(min_common)) continue;
+    const std::size_t k = static_cast<std::size_t>(d * scale + w);
+    errors[k] = static_cast<double>(sum) / static_cast<double>(count);
+    if (best < 0 || errors[k] < errors[static_cast<std::size_t>(best)]) best = static_cast<long>(k);
+  }
+  return best;
+}
+
+/** \brief Every `stride`-th bearing of `in`. */
+void decimate(const MaskedRanges& in, long stride, MaskedRanges& out) {
+  const std::size_t n = (in.range.size() + static_cast<std::size_t>(stride) - 1) / static_cast<std::size_t>(stride);
+  out.range.resize(n);
+  out.mask.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    out.range[k] = in.range[k * static_cast<std::size_t>(stride)];
+    out.mask[k] = in.mask[k * static_cast<std::size_t>(stride)];
+  }
 }
 
 /** \brief Parabola through e(d - 1), e(d), e(d + 1): the vertex offset, or 0 when not clearly convex. */
@@ -69,20 +101,29 @@ void computeRangeSlopes(const PreprocessedScan& reference, MaskedRanges& out) {
 }
 
 OrientationStep searchOrientation(const MaskedRanges& reference, const MaskedRanges& current,
-                                  const OrientationSearchOptions& options, std::vector<double>& errors) {
+                                  const OrientationSearchOptions& options, OrientationScratch& scratch) {
   OrientationStep step;
   const long n = static_cast<long>(reference.range.size());
   const long w = std::min<long>(options.window, n - 1);
-  const double none = std::numeric_limits<double>::infinity();
-  errors.assign(static_cast<std::size_t>(2 * w + 1), none);
+  std::vector<double>& errors = scratch.errors;
+  errors.assign(static_cast<std::size_t>(2 * w + 1), std::numeric_limits<double>::infinity());
+  // Wide windows on fine grids: first every stride-th shift on every stride-th bearing, then every
+  // shift and bearing within one stride of the coarse minimum.
+  const long stride = std::max(1L, std::min(w / kCoarseShiftsPerStride, n / kCoarseBearings));
   long best = -1;
-  for (long d = -w; d <= w; ++d) {
-    float sum = 0.0f, count = 0.0f;
-    shiftError(reference, current, d, sum, count);
-    if (count < static_cast<float>(options.min_common) || count <= 0.0f) continue;
-    const std::size_t k = static_cast<std::size_t>(d + w);
-    errors[k] = static_cast<double>(sum) / static_cast<double>(count);
-    if (best < 0 || errors[k] < errors[static_cast<std::size_t>(best)]) best = static_cast<long>(k);
+  if (stride == 1) {
+    best = bestShift(reference, current, -w, w, 1, w, options.min_common, errors);
+  } else {
+    decimate(reference, stride, scratch.coarse_reference);
+    decimate(current, stride, scratch.coarse_current);
+    const long coarse = bestShift(scratch.coarse_reference, scratch.coarse_current, -w / stride, w / stride, stride, w,
+                                  options.min_common, errors);
+    if (coarse >= 0) {
+      const long centre = coarse - w;
+      std::fill(errors.begin(), errors.end(), std::numeric_limits<double>::infinity());
+      best = bestShift(reference, current, std::max(-w, centre - stride), std::min(w, centre + stride), 1, w,
+                       options.min_common, errors);
+    }
   }
   if (best < 0) return step;
   step.found = true;

@@ -13,8 +13,8 @@ TranslationStep estimateTranslation(const PreprocessedScan& reference, const Bea
                                     const ResampledScan& current, const ResidualSelection& selection,
                                     const std::vector<Eigen::Vector2f>* normals, const Eigen::Vector2d& position) {
   TranslationStep step;
-  Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  // Upper triangle of H^T W H and H^T W e, accumulated by hand (this loop runs every other iteration).
+  double a00 = 0, a01 = 0, a02 = 0, a11 = 0, a12 = 0, a22 = 0, b0 = 0, b1 = 0, b2 = 0;
   const std::size_t n = reference.range.size();
   for (std::size_t j = 0; j < n; ++j) {
     if (!reference.valid[j] || current.flags[j] != 0) continue;
@@ -24,23 +24,33 @@ TranslationStep estimateTranslation(const PreprocessedScan& reference, const Bea
     ++step.used;
     const double w = selection.weight(dr);
     const double ux = reference_beams.cos[j], uy = reference_beams.sin[j];
-    Eigen::Vector3d h(ux, uy, 0.0);
-    double e = dr;
+    double h0 = ux, h1 = uy, h2 = 0.0, e = dr;
     if (normals) {
       // Perpendicular distance (n . u) dr = n . (dt + dtheta perp(p - t)), p the reference point.
       const Eigen::Vector2f& nrm = (*normals)[j];
       const double incidence = nrm.x() * ux + nrm.y() * uy;
       const double lx = reference.range[j] * ux - position.x(), ly = reference.range[j] * uy - position.y();
       if (std::abs(incidence) >= kMinIncidenceCosine) {
-        h = Eigen::Vector3d(nrm.x(), nrm.y(), nrm.x() * -ly + nrm.y() * lx);
+        h0 = nrm.x();
+        h1 = nrm.y();
         e = dr * incidence;
-      } else {
-        h.z() = -ux * ly + uy * lx;
       }
+      h2 = h0 * -ly + h1 * lx;
     }
-    a.noalias() += w * h * h.transpose();
-    b += w * e * h;
+    const double w0 = w * h0, w1 = w * h1, w2 = w * h2;
+    a00 += w0 * h0;
+    a01 += w0 * h1;
+    a02 += w0 * h2;
+    a11 += w1 * h1;
+    a12 += w1 * h2;
+    a22 += w2 * h2;
+    b0 += w0 * e;
+    b1 += w1 * e;
+    b2 += w2 * e;
   }
+  Eigen::Matrix3d a;
+  a << a00, a01, a02, a01, a11, a12, a02, a12, a22;
+  const Eigen::Vector3d b(b0, b1, b2);
   if (step.used == 0) return step;
   step.condition = eigenvalueRatio(a(0, 0), a(0, 1), a(1, 1));
   if (normals) {

@@ -1,8 +1,10 @@
 // Each stage of Polar Scan Matching on inputs with known answers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include <polarscan/registration/polar_preprocessing.h>
 #include <polarscan/registration/polar_projection.h>
@@ -82,6 +84,27 @@ TEST(PsmPreprocessing, MedianFilterRemovesNarrowObjectsAndRepeatsEnds) {
   EXPECT_FLOAT_EQ(out[2], 2.0f);  // a lone dropout is filled
   medianFilterRanges({1, 5, 2}, 1, out);
   EXPECT_EQ(out, (std::vector<float>{1, 5, 2}));  // window 1 is off
+}
+
+TEST(PsmPreprocessing, MedianOfFiveIsTheMiddleValue) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> uniform(0.1f, 10.0f);
+  std::vector<float> in(500), out;
+  for (float& r : in) r = uniform(rng);
+  for (std::size_t i = 0; i < in.size(); i += 37) in[i] = kNaN;
+  medianFilterRanges(in, 5, out);
+  for (long i = 0; i < static_cast<long>(in.size()); ++i) {
+    std::vector<float> w;
+    for (long k = i - 2; k <= i + 2; ++k) {
+      const float r = in[static_cast<std::size_t>(std::clamp(k, 0L, static_cast<long>(in.size()) - 1))];
+      w.push_back(std::isfinite(r) ? r : std::numeric_limits<float>::infinity());
+    }
+    std::sort(w.begin(), w.end());
+    if (std::isfinite(w[2]))
+      EXPECT_EQ(out[static_cast<std::size_t>(i)], w[2]) << i;
+    else
+      EXPECT_TRUE(std::isnan(out[static_cast<std::size_t>(i)])) << i;  // mostly no return: no return
+  }
 }
 
 TEST(PsmPreprocessing, SegmentsBreakAtJumpsButFollowGrazingWalls) {
@@ -289,7 +312,7 @@ TEST(PsmOrientationStep, FindsAWholeBeamShift) {
   addSlopes(reference);
   const MaskedRanges current = smoothProfile(181, 7.0);  // current[i] = reference[i + 7]
   OrientationSearchOptions options;
-  std::vector<double> errors;
+  OrientationScratch errors;
   for (PsmOrientationRefinement r : {PsmOrientationRefinement::kParabola, PsmOrientationRefinement::kLeastSquares}) {
     options.refinement = r;
     const OrientationStep step = searchOrientation(reference, current, options, errors);
@@ -305,7 +328,7 @@ TEST(PsmOrientationStep, RefinesAFractionalShift) {
   addSlopes(reference);
   const MaskedRanges current = smoothProfile(181, -4.3);
   OrientationSearchOptions options;
-  std::vector<double> errors;
+  OrientationScratch errors;
   options.refinement = PsmOrientationRefinement::kLeastSquares;
   EXPECT_NEAR(searchOrientation(reference, current, options, errors).shift, -4.3, 0.02);
   options.refinement = PsmOrientationRefinement::kParabola;  // the reference: within half a beam
@@ -325,7 +348,7 @@ TEST(PsmOrientationStep, ReportsEdgeAndMissingOverlap) {
   addSlopes(reference);
   OrientationSearchOptions options;
   options.window = 20;
-  std::vector<double> errors;
+  OrientationScratch errors;
   EXPECT_TRUE(searchOrientation(reference, current, options, errors).at_edge);
   options.window = 40;
   EXPECT_NEAR(searchOrientation(reference, current, options, errors).shift, 30.0, 1e-3);

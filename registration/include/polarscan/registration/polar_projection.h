@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -20,8 +22,32 @@ struct BeamTable {
   void build(const ScanGeometry& g);
 };
 
-/** \brief atan2(y, x) [rad] to within 1e-6 rad (Abramowitz & Stegun 4.4.49), for the projection loop. */
-float fastAtan2(float y, float x);
+/** \brief atan2(y, x) [rad] to within 1e-6 rad (Abramowitz & Stegun 4.4.49), branch-free so that the
+  * projection loop vectorises.
+  */
+inline float fastAtan2(float y, float x) {
+  const float ax = std::abs(x);
+  const float ay = std::abs(y);
+  const float big = std::max(ax, ay);
+  const float small = std::min(ax, ay);
+  const float a = small / (big + 1e-30f);
+  const float s = a * a;
+  float p = 0.0028662257f;  // A&S 4.4.49 on [0, 1], |error| <= 2e-8 in exact arithmetic
+  p = p * s - 0.0161657367f;
+  p = p * s + 0.0429096138f;
+  p = p * s - 0.0752896400f;
+  p = p * s + 0.1065626393f;
+  p = p * s - 0.1420889944f;
+  p = p * s + 0.1999355085f;
+  p = p * s - 0.3333314528f;
+  float t = a + a * s * p;
+  // Octant corrections as arithmetic on 0/1 selectors, so the compiler needs no branches.
+  const float steep = ay > ax ? 1.0f : 0.0f;
+  t += steep * (1.57079632679f - 2.0f * t);
+  const float left = x < 0.0f ? 1.0f : 0.0f;
+  t += left * (3.14159265359f - 2.0f * t);
+  return std::copysign(t, y);
+}
 
 /** \brief The current scan projected into the reference frame, Eqs. (1)-(2).
   *

@@ -72,7 +72,7 @@ class PolarScanMatcher {
   ProjectedScan projected_;
   ResampledScan resampled_;
   MaskedRanges current_masked_;
-  std::vector<double> orientation_errors_;
+  OrientationScratch orientation_scratch_;
 };
 
 }  // namespace polarscan

@@ -44,12 +44,21 @@ struct OrientationStep {
   double error = 0.0;
 };
 
+/** \brief Buffers of the orientation search, kept between calls. */
+struct OrientationScratch {
+  std::vector<double> errors;
+  MaskedRanges coarse_reference;
+  MaskedRanges coarse_current;
+};
+
 /** \brief For every shift d in [-window, window]: e(d) = mean |r_cur[i] - r_ref[i + d]| over the bearings
   * usable in both; shifts with fewer than `min_common` such bearings are skipped. A minimum inside the
   * window is refined by a fraction of a beam (options.refinement) when the offset is under one beam.
-  * `errors` is scratch space.
+  * Windows wider than 8 strides on grids of more than 512 beams are searched coarse to fine: every
+  * stride-th shift on every stride-th bearing (stride = min(window / 8, beams / 256)), then every shift
+  * within one stride of the coarse minimum on all bearings.
   */
 OrientationStep searchOrientation(const MaskedRanges& reference, const MaskedRanges& current,
-                                  const OrientationSearchOptions& options, std::vector<double>& errors);
+                                  const OrientationSearchOptions& options, OrientationScratch& scratch);
 
 }  // namespace polarscan
