@@ -223,6 +223,21 @@ TEST_F(CliTest, NanOnlyPairDoesNotConverge) {
   }
 }
 
+/** \brief Two walls 1 m either side, no end in view: the translation along the corridor is unobservable. */
+TEST_F(CliTest, FeaturelessCorridorDoesNotConvergeWithPsm) {
+  std::vector<double> ranges(181);
+  for (std::size_t i = 0; i < ranges.size(); ++i) {
+    const double s = std::sin(-M_PI / 2 + static_cast<double>(i) * M_PI / 180);
+    ranges[i] = std::abs(s) > 0.125 ? 1.0 / std::abs(s) : std::nan("");  // beyond 8 m: no return
+  }
+  writeFile(dir_ / "corridor.pcd", scanPcd(ranges, -M_PI / 2, M_PI / 180));
+  const CliResult r = run("match " + path("corridor.pcd") + " " + path("corridor.pcd") + " --json --method psm");
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  const auto json = parseJson(r.out);
+  EXPECT_EQ(json.get<std::string>("converged"), "false");
+  EXPECT_FALSE(json.get<std::string>("reason", "").empty()) << r.out;
+}
+
 /** \brief A noise-free static simulated pair: exit 0, every JSON key, the pose of CUR in REF's frame. */
 TEST_F(CliTest, GoodPairConvergesWithJsonKeysAndTruePose) {
   const auto truth = simulate("sim", "--pairs 1 --seed 11 --scenes static --noise 0");
