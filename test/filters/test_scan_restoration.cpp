@@ -132,15 +132,15 @@ TEST(ScanRestorationLegs, LinearAndCartesianPutTheHiddenWallBackWithin3cm) {
 
 TEST(ScanRestorationLegs, NearestAndPolynomialStayWithinLooserBounds) {
   // Measured (see docs/restoration.md): without noise both put the wall back to < 0.1 mm like linear.
-  // With 5 mm noise nearest stays within ~2 cm, but the cubic, fitted through two pairs of adjacent
-  // samples, turns the small difference between g_{is-2} and g_{is-1} into a slope it extrapolates over
-  // the 30-40 beams of a leg at 1 m: ~0.45 m. Bounds: 5 cm for nearest, 3 cm / 0.6 m for the polynomial.
+  // With 5 mm noise nearest stays within ~2 cm. The cubic, fitted through two pairs of adjacent samples,
+  // turns the small difference between g_{is-2} and g_{is-1} into a slope it extrapolates over the 30-40
+  // beams of a leg at 1 m (0.44 m off without the closure check); those chains miss ie+1 by more than
+  // d / 2 and fall back to Cartesian, leaving ~3 cm. Bound: 5 cm for both.
   for (const LegCase& c : kLegCases)
     for (Interpolation i : {Interpolation::kNearest, Interpolation::kPolynomial}) {
       const double worst = restoreLegs(c, i);
       std::cout << "[ legs ] " << c.name << ", " << toString(i) << ": worst " << worst * 100 << " cm\n";
-      const double bound = i == Interpolation::kNearest ? 0.05 : (c.noise == 0.0 ? 0.03 : 0.6);
-      EXPECT_LE(worst, bound) << c.name << ", " << toString(i);
+      EXPECT_LE(worst, 0.05) << c.name << ", " << toString(i);
     }
 }
 
