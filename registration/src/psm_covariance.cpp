@@ -35,27 +35,48 @@ void estimateSurfaceNormals(const PreprocessedScan& reference, const BeamTable& 
     }
     prefix[static_cast<std::size_t>(k + 1)] = prefix[static_cast<std::size_t>(k)] + m;
   }
+  // Segment bounds per beam, then for each beam the smallest half-width h whose window
+  // [max(j - h, first), min(j + h, last)] spans `span` (or reaches the segment or kMaxNormalHalfWidth).
+  // The half-width of a neighbour is a good start, so the search is amortised O(1) per beam.
+  std::vector<long> first(reference.range.size()), last(reference.range.size());
+  for (long k = 0; k < n; ++k)
+    first[static_cast<std::size_t>(k)] =
+        k > 0 && reference.segment[static_cast<std::size_t>(k)] == reference.segment[static_cast<std::size_t>(k - 1)]
+            ? first[static_cast<std::size_t>(k - 1)]
+            : k;
+  for (long k = n - 1; k >= 0; --k)
+    last[static_cast<std::size_t>(k)] =
+        k + 1 < n && reference.segment[static_cast<std::size_t>(k)] == reference.segment[static_cast<std::size_t>(k + 1)]
+            ? last[static_cast<std::size_t>(k + 1)]
+            : k;
   const float span2 = static_cast<float>(span * span);
+  long h = 1;
   for (long j = 0; j < n; ++j) {
-    const int seg = reference.segment[static_cast<std::size_t>(j)];
-    if (seg == 0) continue;
-    long lo = j, hi = j;
-    const auto inSegment = [&](long k) { return k >= 0 && k < n && reference.segment[static_cast<std::size_t>(k)] == seg; };
-    while (hi - lo < 2 * kMaxNormalHalfWidth && (inSegment(lo - 1) || inSegment(hi + 1)) &&
-           (hi - lo < 2 ||
-            (beamPoint(reference, reference_beams, hi) - beamPoint(reference, reference_beams, lo)).squaredNorm() < span2)) {
-      if (inSegment(lo - 1)) --lo;
-      if (inSegment(hi + 1)) ++hi;
-    }
+    if (reference.segment[static_cast<std::size_t>(j)] == 0) continue;
+    const long f = first[static_cast<std::size_t>(j)], l = last[static_cast<std::size_t>(j)];
+    const auto done = [&](long half) {
+      const long lo = std::max(j - half, f), hi = std::min(j + half, l);
+      if (half >= kMaxNormalHalfWidth || (lo == f && hi == l)) return true;
+      return hi - lo >= 2 &&
+             (beamPoint(reference, reference_beams, hi) - beamPoint(reference, reference_beams, lo)).squaredNorm() >= span2;
+    };
+    h = (j > 0 && first[static_cast<std::size_t>(j - 1)] == f) ? std::max(1L, h) : 1;
+    while (!done(h)) ++h;
+    while (h > 1 && done(h - 1)) --h;
+    const long lo = std::max(j - h, f), hi = std::min(j + h, l);
     if (hi - lo < 2) continue;
     const Eigen::Matrix<double, 5, 1> m =
         prefix[static_cast<std::size_t>(hi + 1)] - prefix[static_cast<std::size_t>(lo)];
     const double count = static_cast<double>(hi - lo + 1);
     const double mx = m(0) / count, my = m(1) / count;
     const double sxx = m(2) / count - mx * mx, sxy = m(3) / count - mx * my, syy = m(4) / count - my * my;
-    const double direction = 0.5 * std::atan2(2.0 * sxy, sxx - syy);  // principal axis of the neighbours
-    normals[static_cast<std::size_t>(j)] =
-        Eigen::Vector2f(static_cast<float>(-std::sin(direction)), static_cast<float>(std::cos(direction)));
+    // The normal is the eigenvector of the smaller eigenvalue of [sxx sxy; sxy syy] (no trigonometry).
+    const double smallest = 0.5 * (sxx + syy) - std::hypot(0.5 * (sxx - syy), sxy);
+    const Eigen::Vector2d a(sxy, smallest - sxx), b(smallest - syy, sxy);
+    const Eigen::Vector2d normal = a.squaredNorm() > b.squaredNorm() ? a : b;
+    const double length = normal.norm();
+    if (!(length > 0.0)) continue;
+    normals[static_cast<std::size_t>(j)] = (normal / length).cast<float>();
   }
 }
 
