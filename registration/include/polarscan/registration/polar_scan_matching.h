@@ -32,6 +32,12 @@ namespace polarscan {
   * 180 deg, 361 / 180 deg, URG-04LX 682 / 240 deg, UTM-30LX 1081 / 270 deg), or for any other grid the
   * LMS200 preset scaled to its beam spacing.
   *
+  * Defaults versus the reference implementation: the translation step uses the exact Jacobian that Eq. (4)
+  * approximates, in perpendicular distance and jointly with the rotation (PsmTranslationJacobian::
+  * kSurfaceNormal); the orientation step then searches whole beams. setTranslationJacobian(kBearing)
+  * with setOrientationRefinement(kParabola) gives the reference's Eq. (4) rows and parabolic refinement
+  * (slower along corridors, biased by a few tenths of a degree; see the tests).
+  *
   * The target's preprocessing (filter, segments, surface normals) is cached until setInputTarget(),
   * setTargetScanGeometry() or a preprocessing parameter changes. The base class's target search tree is a
   * FiniteTargetSearch that is never built by align(); pcl::Registration::getFitnessScore() (not virtual:
