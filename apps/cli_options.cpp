@@ -13,7 +13,7 @@ namespace apps {
 
 CommandLine::CommandLine(std::string command, std::string synopsis, std::string description)
     : command_(std::move(command)), synopsis_(std::move(synopsis)), description_(std::move(description)),
-      named_("options") {
+      named_("options", 100, 60) {
   named_.add_options()("help,h", "print this help and exit");
 }
 

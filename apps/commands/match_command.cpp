@@ -78,12 +78,12 @@ int runMatch(const std::vector<std::string>& args) {
       .positional("CUR", "current scan (PCD)");
   cl.options()
       ("method", po::value<std::string>()->default_value("psm"),
-       "psm (Polar Scan Matching), icp (PCL ICP), icp2d (ICP with TransformationEstimation2D), ndt2d (PCL NDT 2D);\n"
-       "MATCHER+INTERP is accepted as well")
+       "psm (Polar Scan Matching), icp (PCL ICP), icp2d (ICP with TransformationEstimation2D), "
+       "ndt2d (PCL NDT 2D); MATCHER+INTERP (e.g. psm+linear) is accepted as well")
       ("guess", po::value<std::string>()->default_value("0,0,0"), "initial pose x,y,theta [m,m,rad]")
       ("restore", po::value<std::string>(),
        "run scan restoration (Lee et al. 2013) on both scans first: linear|nearest|polynomial|cartesian")
-      ("json", po::bool_switch(), "print one JSON object: method x y theta converged iterations match_us\n"
+      ("json", po::bool_switch(), "print one JSON object: method x y theta converged iterations match_us "
                                   "(+ reason on failure, + restore restore_us with --restore)");
   if (!cl.parse(args)) return kExitOk;
 

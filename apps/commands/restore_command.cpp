@@ -139,7 +139,7 @@ int runRestore(const std::vector<std::string>& args) {
       ("c1", po::value<double>(), "smallest target segment, fraction of the beams (default 0.035)")
       ("c2", po::value<double>(), "largest target segment, fraction of the beams (default 0.062)")
       ("gradient", po::value<double>(), "curvature-gradient threshold p [deg] (default 30)")
-      ("off-grid", po::bool_switch(), "keep restored points where the interpolation puts them instead of on the\n"
+      ("off-grid", po::bool_switch(), "keep restored points where the interpolation puts them instead of on the "
                                       "scan's bearings (PSM needs them on the bearings)");
   if (!cl.parse(args)) return kExitOk;
 

@@ -50,7 +50,10 @@ simulation::PairGeneratorConfig simulationConfig(const CommandLine& cl) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--scenes: ") + e.what());
   }
-  config.seed = cl.get<std::uint64_t>("seed");
+  const std::string seed = cl.get<std::string>("seed");
+  if (seed.empty() || seed.size() > 19 || seed.find_first_not_of("0123456789") != std::string::npos)
+    throw UsageError("--seed: expected a whole number in [0, 10^19), got '" + seed + "'");
+  config.seed = std::stoull(seed);
   try {
     config.validate();
   } catch (const std::invalid_argument& e) {
@@ -70,7 +73,7 @@ int runSimulate(const std::vector<std::string>& args) {
   cl.options()
       ("out", po::value<std::string>()->required(), "output directory (created if missing)")
       ("pairs", po::value<long>()->required(), "number of pairs N, >= 1")
-      ("seed", po::value<std::uint64_t>()->default_value(1), "seed of the whole set")
+      ("seed", po::value<std::string>()->default_value("1"), "seed of the whole set, a whole number >= 0")
       ("sensor", po::value<std::string>()->default_value("utm30lx-181"),
        "sensor preset: utm30lx-181 (181 beams/180 deg, the paper's), utm30lx (1081/270 deg), lms200-361 (361/180 deg)")
       ("beams", po::value<long>(), "beam count, overriding the preset's (the grid is centred on +x)")
