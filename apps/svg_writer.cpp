@@ -32,9 +32,9 @@ std::string xmlEscape(const std::string& text) {
 }
 
 std::string categoryColour(std::size_t index) {
-  // Tableau 10: distinguishable in print and for most colour-blind readers.
+  // Tableau 10 with its red and pink swapped for teal and lilac: red marks highlighted points (restored).
   static const char* const kPalette[] = {"#4e79a7", "#f28e2b", "#59a14f", "#b07aa1", "#76b7b2",
-                                         "#edc948", "#9c755f", "#ff9da7", "#bab0ac", "#e15759"};
+                                         "#edc948", "#9c755f", "#d4a6c8", "#bab0ac", "#499894"};
   return kPalette[index % 10];
 }
 

@@ -66,8 +66,12 @@ class SvgCanvas {
   std::string body_;
 };
 
-/** \brief A distinct colour for category `index` (segments, methods), cycling through 10 colours. */
+/** \brief A distinct colour for category `index` (segments, methods), cycling through 10 colours; none is
+  * red, which is left for highlighted points (kHighlightColour). */
 std::string categoryColour(std::size_t index);
+
+/** \brief The colour of highlighted points, e.g. restored ones. */
+constexpr const char* kHighlightColour = "#d62728";
 
 /** \brief Text with &, <, > and quotes escaped for SVG/XML. */
 std::string xmlEscape(const std::string& text);

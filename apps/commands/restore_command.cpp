@@ -86,7 +86,7 @@ void drawFigure(const std::string& path, const std::string& title, const Cloud& 
   SvgCanvas svg = SvgCanvas::fitting(all, 0.5, std::min(100.0, 1200.0 / (2.0 * extent)));
   svg.grid(0.5);
   svg.sensor({0.0, 0.0}, 0.0, "#000000");
-  const std::string restored_colour = "#d62728";
+  const std::string restored_colour = kHighlightColour;
   const auto& seg = d.segmentation;
   for (std::size_t i = 0; i < input.size(); ++i) {
     if (i < seg.segment_index.size() && seg.segment_index[i] >= 0)
