@@ -59,12 +59,16 @@ std::vector<std::string> words(const std::string& text) {
   return out;
 }
 
-/** \brief PCL's ASCII reader takes "abc" for a number without complaint: check every value of the body. */
+/** \brief PCL's ASCII reader takes "abc" for a number and a line cut short (a truncated file) without
+  * complaint: check every value of the body and, given `per_point` > 0, the number of values per line. */
 void requireNumericBody(std::istream& in, const std::string& path, std::size_t first_line,
-                        const std::vector<std::string>& fields) {
+                        const std::vector<std::string>& fields, std::size_t per_point) {
   std::string text;
   for (std::size_t line = first_line; std::getline(in, text); ++line) {
     const std::vector<std::string> values = words(text);
+    if (per_point > 0 && !values.empty() && values.size() != per_point)
+      throw FormatError(path, line, "not a readable PCD file: expected " + std::to_string(per_point) +
+                                        " values per point, got " + std::to_string(values.size()) + " (truncated?)");
     for (std::size_t k = 0; k < values.size(); ++k) {
       char* end = nullptr;
       std::strtod(values[k].c_str(), &end);
@@ -87,7 +91,7 @@ std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
                                               "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
   std::set<std::string> seen;
   std::optional<ScanGeometry> geometry;
-  std::vector<std::string> fields, data;
+  std::vector<std::string> fields, counts, data;
   std::string text;
   std::size_t line = 1;
   for (; std::getline(in, text); ++line) {
@@ -101,6 +105,7 @@ std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
                                     "HEIGHT VIEWPOINT POINTS DATA), got '" + text.substr(0, 60) + "'");
     seen.insert(key);
     if (key == "FIELDS" || key == "COLUMNS") fields = words(text.substr(start + key.size()));
+    if (key == "COUNT") counts = words(text.substr(start + key.size()));
     if (key == "DATA") {  // end of the header
       data = words(text.substr(start + key.size()));
       break;
@@ -109,7 +114,11 @@ std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
   for (const char* required : {"FIELDS", "SIZE", "TYPE", "WIDTH", "POINTS", "DATA"})
     if (!seen.count(required))
       throw FormatError(path, 0, std::string("not a PCD file: its header has no ") + required + " line");
-  if (data.size() == 1 && data[0] == "ascii") requireNumericBody(in, path, line + 1, fields);
+  if (data.size() == 1 && data[0] == "ascii") {
+    std::size_t per_point = counts.empty() ? fields.size() : 0;  // values per point: the sum of COUNT
+    for (const std::string& c : counts) per_point += std::strtoul(c.c_str(), nullptr, 10);
+    requireNumericBody(in, path, line + 1, fields, per_point);
+  }
   return geometry;
 }
 
