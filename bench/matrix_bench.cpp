@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <benchmark/benchmark.h>
+#include <pcl/console/print.h>
 
 #include <polarscan/common/scan_cloud.h>
 #include <polarscan/evaluation/method_runner.h>
@@ -91,6 +92,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "matrix_bench: --pairs must be >= 1\n");
     return 2;
   }
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);  // NDT2D's "no overlap" shows as ok_5cm_1deg
   g_pairs = makePairs(n);
   g_icp_match_us = icpMeanMatchUs();
   std::printf("matrix_bench: %zu simulated pairs (181 beams, all families, seed 2013); PCL ICP mean match %.1f us "

@@ -185,3 +185,30 @@ TEST(LoadKeyframePairs, CsailCorrectedExtract) {
 }  // namespace
 }  // namespace evaluation
 }  // namespace polarscan
+
+namespace polarscan {
+namespace evaluation {
+namespace {
+
+TEST(LoadStationaryBagPairs, EveryScanAgainstTheFirst) {
+  const std::string bag = std::string(POLARSCAN_SHARED_DATA_DIR) +
+                          "/leg_tracker_people/demo_stationary_simple_environment.bag";
+  if (!std::filesystem::exists(bag)) GTEST_SKIP() << "shared data absent: " << bag;
+  LoadStats stats;
+  const auto pairs = loadStationaryBagPairs(bag, "/scan", 5, &stats);
+  ASSERT_EQ(pairs.size(), 5u);
+  EXPECT_EQ(stats.kept, 5u);
+  for (const auto& p : pairs) {
+    EXPECT_EQ(p.reference, pairs.front().reference);
+    EXPECT_NE(p.current, p.reference);
+    EXPECT_TRUE(p.truth.isZero());
+    EXPECT_TRUE(p.guess.isZero());
+    EXPECT_EQ(p.current->size(), 512u);  // the bag's 512-beam scans, one point per beam
+  }
+  EXPECT_EQ(pairs.front().id, "1");
+  EXPECT_THROW(loadStationaryBagPairs(bag, "/no_such_topic", 5), std::exception);
+}
+
+}  // namespace
+}  // namespace evaluation
+}  // namespace polarscan
