@@ -6,3 +6,8 @@ foreach(area common simulation registration filters io evaluation apps)
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# The exported CMake package: install, then build and run a downstream project against it.
+add_test(NAME package_consumer COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+         -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
+set_tests_properties(package_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
