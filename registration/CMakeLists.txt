@@ -10,8 +10,10 @@ polarscan_add_library(registration
     src/polar_scan_matcher.cpp
     src/polar_scan_matching.cpp
   DEPENDS polarscan::common pcl_registration pcl_search pcl_kdtree pcl_common Eigen3::Eigen)
-# sqrt never sees a negative argument in the inner loops; without errno they vectorise.
-target_compile_options(polarscan_registration PRIVATE -fno-math-errno)
-# The orientation search sums thousands of |differences| per shift: let those float sums reassociate.
-set_source_files_properties(src/psm_orientation_step.cpp PROPERTIES
+# sqrt never sees a negative argument in the inner loops, and nothing here reads floating-point
+# exception flags: without errno and trapping math (neither changes a value) the branch-free loops vectorise.
+target_compile_options(polarscan_registration PRIVATE -fno-math-errno -fno-trapping-math)
+# The orientation search sums thousands of |differences| per shift, the translation step thousands of
+# weighted rows per iteration: let those sums reassociate (vectorise).
+set_source_files_properties(src/psm_orientation_step.cpp src/psm_translation_step.cpp PROPERTIES
   COMPILE_OPTIONS "-fassociative-math;-fno-signed-zeros;-fno-trapping-math")

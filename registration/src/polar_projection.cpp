@@ -51,37 +51,73 @@ void projectScan(const PreprocessedScan& current, const BeamTable& current_beams
 
 namespace {
 constexpr float kOnBearing = 1e-3f;  ///< [beams]
+
+/** \brief Pass 1 of resampleScan, branch-free so that it vectorises: for each pair (i - 1, i) of consecutive
+  * current readings, the reference beams first[i]..last[i] it covers (none: first > last), its nearer-bearing
+  * end (start_index, start_range), the range slope per beam and its flag. max_span [beams]: pairs farther
+  * apart lie across the blind sector. */
+void coverPairs(std::size_t n, int m, float max_span, const int* seg, const float* index, const float* range,
+                int* __restrict first, int* __restrict last, int* __restrict flag, float* __restrict start_index,
+                float* __restrict start_range, float* __restrict slope) {
+  const float beams = static_cast<float>(m);
+  for (std::size_t i = 1; i < n; ++i) {
+    const float a = index[i - 1], b = index[i];
+    const float ra = range[i - 1], rb = range[i];
+    const bool occluded = b < a;  // the surface is seen from behind
+    const float t0 = occluded ? b : a, t1 = occluded ? a : b;
+    const float r0 = occluded ? rb : ra, r1 = occluded ? ra : rb;
+    const float span = t1 - t0;
+    const bool joined = (seg[i] != 0) & (seg[i] == seg[i - 1]) & !(span > max_span);
+    // A reading that projects onto a reference bearing up to rounding still covers it. The bounds are
+    // clamped to [-1, m] (NaN to -1) before the integer ceil / floor, which covers the same beams.
+    float lo = t0 - kOnBearing, hi = t1 + kOnBearing;
+    lo = lo > -1.0f ? lo : -1.0f;
+    lo = lo < beams ? lo : beams;
+    hi = hi > -1.0f ? hi : -1.0f;
+    hi = hi < beams ? hi : beams;
+    const int lo_int = static_cast<int>(lo), hi_int = static_cast<int>(hi);
+    const int j0 = lo_int + (lo > static_cast<float>(lo_int) ? 1 : 0);
+    const int j1 = hi_int - (hi < static_cast<float>(hi_int) ? 1 : 0);
+    first[i] = joined ? (j0 > 0 ? j0 : 0) : 1;
+    last[i] = joined ? (j1 < m - 1 ? j1 : m - 1) : 0;
+    flag[i] = occluded ? int{ResampledScan::kOccluded} : 0;
+    start_index[i] = t0;
+    start_range[i] = r0;
+    const float q = (r1 - r0) / (span > 0.0f ? span : 1.0f);
+    slope[i] = span > 0.0f ? q : 0.0f;
+  }
+}
+
 }  // namespace
 
 void resampleScan(const PreprocessedScan& current, const ProjectedScan& projected, const ScanGeometry& reference,
                   ResampledScan& out) {
-  const long m = static_cast<long>(reference.beam_count);
+  const int m = static_cast<int>(reference.beam_count);
   out.range.assign(reference.beam_count, std::numeric_limits<float>::infinity());
   out.flags.assign(reference.beam_count, ResampledScan::kEmpty);
-  const float max_span = static_cast<float>(M_PI / reference.angle_increment);
-  for (std::size_t i = 1; i < current.range.size(); ++i) {
-    const int seg = current.segment[i];
-    if (seg == 0 || seg != current.segment[i - 1]) continue;
-    float t0 = projected.index[i - 1], t1 = projected.index[i];
-    float r0 = projected.range[i - 1], r1 = projected.range[i];
-    const bool occluded = t1 < t0;  // the surface is seen from behind
-    if (occluded) {
-      std::swap(t0, t1);
-      std::swap(r0, r1);
-    }
-    const float span = t1 - t0;
-    if (span > max_span) continue;
-    // A reading that projects onto a reference bearing up to rounding still covers it.
-    const long j0 = std::max(0L, static_cast<long>(std::ceil(t0 - kOnBearing)));
-    const long j1 = std::min(m - 1, static_cast<long>(std::floor(t1 + kOnBearing)));
-    const float slope = span > 0.0f ? (r1 - r0) / span : 0.0f;
-    const std::uint8_t flag = occluded ? ResampledScan::kOccluded : 0;
-    for (long j = j0; j <= j1; ++j) {
-      const float rj = r0 + slope * (static_cast<float>(j) - t0);
-      if (rj < out.range[static_cast<std::size_t>(j)]) {  // z-buffer: the nearest surface wins
-        out.range[static_cast<std::size_t>(j)] = rj;
-        out.flags[static_cast<std::size_t>(j)] = flag;
-      }
+  const std::size_t n = current.range.size();
+  if (n < 2) return;
+  ResampledScan::PairSpans& p = out.pairs;  // entry i: the pair (i - 1, i); entry 0 unused
+  p.first.resize(n);
+  p.last.resize(n);
+  p.flag.resize(n);
+  p.start_index.resize(n);
+  p.start_range.resize(n);
+  p.slope.resize(n);
+  coverPairs(n, m, static_cast<float>(M_PI / reference.angle_increment), current.segment.data(),
+             projected.index.data(), projected.range.data(), p.first.data(), p.last.data(), p.flag.data(),
+             p.start_index.data(), p.start_range.data(), p.slope.data());
+  // Pass 2: linear interpolation onto the covered beams; z-buffer, the nearest surface wins.
+  float* out_range = out.range.data();
+  std::uint8_t* out_flags = out.flags.data();
+  for (std::size_t i = 1; i < n; ++i) {
+    const float t0 = p.start_index[i], r0 = p.start_range[i], dr = p.slope[i];
+    const std::uint8_t f = static_cast<std::uint8_t>(p.flag[i]);
+    for (int j = p.first[i], last = p.last[i]; j <= last; ++j) {
+      const float rj = r0 + dr * (static_cast<float>(j) - t0);
+      const bool nearer = rj < out_range[j];
+      out_range[j] = nearer ? rj : out_range[j];
+      out_flags[j] = nearer ? f : out_flags[j];
     }
   }
 }

@@ -56,6 +56,7 @@ void PolarScanMatcher::prepareReference() {
   fillMasked(reference_.range, [this](std::size_t j) { return reference_.valid[j] != 0; }, reference_masked_);
   computeRangeSlopes(reference_, reference_masked_);
   estimateSurfaceNormals(reference_, reference_beams_, config_.matching.normal_span, reference_normals_);
+  translation_rows_.build(reference_, reference_beams_, &reference_normals_);
   reference_ready_ = true;
   ++reference_preprocess_count_;
 }
@@ -70,6 +71,9 @@ ResidualSelection PolarScanMatcher::selection() const {
 }
 
 void PolarScanMatcher::projectAndResample(const Eigen::Vector3d& pose) {
+  if (resampled_valid_ && pose == resampled_pose_) return;  // e.g. after an orientation step of 0 beams
+  resampled_pose_ = pose;
+  resampled_valid_ = true;
   projectScan(current_, current_beams_, pose, reference_.geometry, projected_);
   resampleScan(current_, projected_, reference_.geometry, resampled_);
 }
@@ -101,6 +105,7 @@ PsmResult PolarScanMatcher::match(const PolarScan& current, const Eigen::Vector3
   preprocessScan(current, config_.preprocessing, current_);
   if (current_.valid_count < min_valid) return tooFew("current", current_.valid_count);
   current_beams_.build(current_.geometry);
+  resampled_valid_ = false;
 
   const double increment = reference_.geometry.angle_increment;
   const ResidualSelection select = selection();
@@ -142,10 +147,9 @@ PsmResult PolarScanMatcher::match(const PolarScan& current, const Eigen::Vector3
       pose.z() += rotation;
       last_rotation = std::abs(rotation);
     } else {
-      const TranslationStep step = estimateTranslation(
-          reference_, reference_beams_, resampled_, select,
-          m.translation_jacobian == PsmTranslationJacobian::kSurfaceNormal ? &reference_normals_ : nullptr,
-          pose.head<2>());
+      const TranslationStep step =
+          estimateTranslation(translation_rows_, resampled_, select,
+                              m.translation_jacobian == PsmTranslationJacobian::kSurfaceNormal, pose.head<2>());
       std::ostringstream os;
       if (step.common < min_valid) {
         os << "translation step: only " << step.common << " bearings are seen by both scans, at least " << min_valid
@@ -183,7 +187,7 @@ PsmResult PolarScanMatcher::match(const PolarScan& current, const Eigen::Vector3
       break;
     }
   }
-  pose.z() = wrapAngle(pose.z());
+  if (std::abs(pose.z()) > M_PI) pose.z() = wrapAngle(pose.z());
   result.pose = pose;
   projectAndResample(pose);
   const MatchQuality quality =

@@ -1,6 +1,7 @@
 #include <polarscan/registration/psm_translation_step.h>
 
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -9,61 +10,116 @@
 
 namespace polarscan {
 
-TranslationStep estimateTranslation(const PreprocessedScan& reference, const BeamTable& reference_beams,
-                                    const ResampledScan& current, const ResidualSelection& selection,
-                                    const std::vector<Eigen::Vector2f>* normals, const Eigen::Vector2d& position) {
-  TranslationStep step;
-  // Upper triangle of H^T W H and H^T W e, accumulated by hand (this loop runs every other iteration).
-  double a00 = 0, a01 = 0, a02 = 0, a11 = 0, a12 = 0, a22 = 0, b0 = 0, b1 = 0, b2 = 0;
+namespace {
+
+/** \brief The largest float f <= d: for every float x, (x > f) == (double(x) > d). */
+float floatAtOrBelow(double d) {
+  const float f = static_cast<float>(d);
+  return static_cast<double>(f) > d ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
+
+/** \brief The smallest float f >= d: for every float x, (x < f) == (double(x) < d). */
+float floatAtOrAbove(double d) {
+  const float f = static_cast<float>(d);
+  return static_cast<double>(f) < d ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
+
+}  // namespace
+
+void TranslationRows::build(const PreprocessedScan& reference, const BeamTable& reference_beams,
+                            const std::vector<Eigen::Vector2f>* normals) {
   const std::size_t n = reference.range.size();
+  valid = reference.valid;
+  range.resize(n);
+  for (auto* v : {&ux, &uy, &px, &py, &nx, &ny, &incidence}) v->resize(n);
+  one.assign(n, 1.0);
+  has_normals = normals != nullptr;
   for (std::size_t j = 0; j < n; ++j) {
-    if (!reference.valid[j] || current.flags[j] != 0) continue;
-    ++step.common;
-    const float dr = reference.range[j] - current.range[j];
-    if (!selection.usable(true, 0, current.range[j], dr)) continue;
-    ++step.used;
-    const double w = selection.weight(dr);
-    const double ux = reference_beams.cos[j], uy = reference_beams.sin[j];
-    double h0 = ux, h1 = uy, h2 = 0.0, e = dr;
-    if (normals) {
-      // Perpendicular distance (n . u) dr = n . (dt + dtheta perp(p - t)), p the reference point.
-      const Eigen::Vector2f& nrm = (*normals)[j];
-      const double incidence = nrm.x() * ux + nrm.y() * uy;
-      const double lx = reference.range[j] * ux - position.x(), ly = reference.range[j] * uy - position.y();
-      if (std::abs(incidence) >= kMinIncidenceCosine) {
-        h0 = nrm.x();
-        h1 = nrm.y();
-        e = dr * incidence;
-      }
-      h2 = h0 * -ly + h1 * lx;
+    range[j] = reference.valid[j] ? reference.range[j] : 0.0f;
+    ux[j] = reference_beams.cos[j];
+    uy[j] = reference_beams.sin[j];
+    px[j] = range[j] * ux[j];
+    py[j] = range[j] * uy[j];
+    nx[j] = ux[j];
+    ny[j] = uy[j];
+    incidence[j] = 1.0;
+    if (!normals) continue;
+    const Eigen::Vector2f& nrm = (*normals)[j];
+    const double c = nrm.x() * ux[j] + nrm.y() * uy[j];
+    if (std::abs(c) >= kMinIncidenceCosine) {
+      nx[j] = nrm.x();
+      ny[j] = nrm.y();
+      incidence[j] = c;
     }
-    const double w0 = w * h0, w1 = w * h1, w2 = w * h2;
-    a00 += w0 * h0;
-    a01 += w0 * h1;
+  }
+}
+
+TranslationStep estimateTranslation(const TranslationRows& rows, const ResampledScan& current,
+                                    const ResidualSelection& selection, bool use_normals,
+                                    const Eigen::Vector2d& position) {
+  TranslationStep step;
+  use_normals = use_normals && rows.has_normals;
+  // Float bounds equivalent to selection.usable's double comparisons, so the loop stays in float.
+  const float range_min = floatAtOrBelow(selection.range_min);
+  const float range_max = floatAtOrAbove(selection.range_max);
+  const float max_error = floatAtOrAbove(selection.max_error);
+  const double c = selection.weighting_factor;
+  const std::size_t n = rows.range.size();
+  const double* h0 = use_normals ? rows.nx.data() : rows.ux.data();
+  const double* h1 = use_normals ? rows.ny.data() : rows.uy.data();
+  const double* scale = use_normals ? rows.incidence.data() : rows.one.data();
+  // Upper triangle of H^T W H and H^T W e. Branch-free over all beams (unused ones get weight 0) so that
+  // the loop vectorises; with bearing rows the rotation column is computed but not used.
+  double a00 = 0, a01 = 0, a02 = 0, a11 = 0, a12 = 0, a22 = 0, b0 = 0, b1 = 0, b2 = 0;
+  int common = 0, used = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const float r = current.range[j];
+    const float dr = rows.range[j] - r;
+    const bool both = (rows.valid[j] != 0) & (current.flags[j] == 0);
+    const bool use = both & (r > range_min) & (r < range_max) & (std::abs(dr) < max_error);
+    common += both;
+    used += use;
+    const double d = use ? dr : 0.0f;
+    const double w = c / (d * d + c) * (use ? 1.0 : 0.0);
+    // Perpendicular distance (n . u) dr = n . (dt + dtheta perp(p - t)), p the reference point.
+    const double e = d * scale[j];
+    const double h2 = h0[j] * -(rows.py[j] - position.y()) + h1[j] * (rows.px[j] - position.x());
+    const double w0 = w * h0[j], w1 = w * h1[j], w2 = w * h2;
+    a00 += w0 * h0[j];
+    a01 += w0 * h1[j];
     a02 += w0 * h2;
-    a11 += w1 * h1;
+    a11 += w1 * h1[j];
     a12 += w1 * h2;
     a22 += w2 * h2;
     b0 += w0 * e;
     b1 += w1 * e;
     b2 += w2 * e;
   }
-  Eigen::Matrix3d a;
-  a << a00, a01, a02, a01, a11, a12, a02, a12, a22;
-  const Eigen::Vector3d b(b0, b1, b2);
+  step.common = static_cast<std::size_t>(common);
+  step.used = static_cast<std::size_t>(used);
   if (step.used == 0) return step;
-  step.condition = eigenvalueRatio(a(0, 0), a(0, 1), a(1, 1));
-  if (normals) {
-    const Eigen::Vector3d x = a.ldlt().solve(b);
+  step.condition = eigenvalueRatio(a00, a01, a11);
+  if (use_normals) {
+    Eigen::Matrix3d a;
+    a << a00, a01, a02, a01, a11, a12, a02, a12, a22;
+    const Eigen::Vector3d x = a.ldlt().solve(Eigen::Vector3d(b0, b1, b2));
     if (!(a.determinant() > 0.0)) return step;
     step.correction = x.head<2>();
     step.rotation = x.z();
     return step;
   }
-  const double det = a(0, 0) * a(1, 1) - a(0, 1) * a(0, 1);
+  const double det = a00 * a11 - a01 * a01;
   if (!(det > 0.0)) return step;
-  step.correction = Eigen::Vector2d((a(1, 1) * b(0) - a(0, 1) * b(1)) / det, (a(0, 0) * b(1) - a(0, 1) * b(0)) / det);
+  step.correction = Eigen::Vector2d((a11 * b0 - a01 * b1) / det, (a00 * b1 - a01 * b0) / det);
   return step;
+}
+
+TranslationStep estimateTranslation(const PreprocessedScan& reference, const BeamTable& reference_beams,
+                                    const ResampledScan& current, const ResidualSelection& selection,
+                                    const std::vector<Eigen::Vector2f>* normals, const Eigen::Vector2d& position) {
+  TranslationRows rows;
+  rows.build(reference, reference_beams, normals);
+  return estimateTranslation(rows, current, selection, normals != nullptr, position);
 }
 
 }  // namespace polarscan

@@ -75,6 +75,14 @@ struct ResampledScan {
   std::vector<std::uint8_t> flags;
   static constexpr std::uint8_t kEmpty = 1;
   static constexpr std::uint8_t kOccluded = 2;
+
+  /** \brief Working buffers of resampleScan, one entry per pair (i - 1, i) of current readings: the
+    * reference beams first..last it covers (first > last when none), its nearer-bearing end (index,
+    * range), the range slope per beam and the flag it writes. Kept between calls. */
+  struct PairSpans {
+    std::vector<int> first, last, flag;
+    std::vector<float> start_index, start_range, slope;
+  } pairs;
 };
 
 /** \brief Linear interpolation of consecutive projected readings of one segment onto every reference

@@ -66,11 +66,15 @@ class PolarScanMatcher {
   BeamTable reference_beams_;
   MaskedRanges reference_masked_;
   std::vector<Eigen::Vector2f> reference_normals_;
+  TranslationRows translation_rows_;
 
   PreprocessedScan current_;
   BeamTable current_beams_;
   ProjectedScan projected_;
   ResampledScan resampled_;
+  /** \brief resampled_ holds the current scan at resampled_pose_ (reset by every match). */
+  bool resampled_valid_ = false;
+  Eigen::Vector3d resampled_pose_ = Eigen::Vector3d::Zero();
   MaskedRanges current_masked_;
   OrientationScratch orientation_scratch_;
 };

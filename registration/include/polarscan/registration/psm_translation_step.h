@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
@@ -38,6 +39,32 @@ struct TranslationStep {
   /** \brief Smallest / largest eigenvalue of H^T W H (0 when nothing was used). */
   double condition = 0.0;
 };
+
+/** \brief The reference side of the translation step's rows, built once per reference scan (see
+  * estimateTranslation): per beam the validity mask, range [m], beam direction u, reference point r u [m],
+  * and the surface-normal row n with its right-hand-side factor n . u (u and 1 where there is no usable
+  * normal).
+  */
+struct TranslationRows {
+  std::vector<std::uint8_t> valid;
+  std::vector<float> range;
+  std::vector<double> ux, uy, px, py;
+  std::vector<double> nx, ny, incidence;
+  /** \brief 1 per beam: the right-hand-side factor of the bearing rows. */
+  std::vector<double> one;
+  /** \brief False when built without normals (nx, ny, incidence then hold u and 1). */
+  bool has_normals = false;
+
+  /** \brief Fills the rows for `reference` (normals: one per beam, (0, 0) where unknown, or nullptr). */
+  void build(const PreprocessedScan& reference, const BeamTable& reference_beams,
+             const std::vector<Eigen::Vector2f>* normals);
+};
+
+/** \brief estimateTranslation on prebuilt rows: the normal rows (with the rotation column about
+  * `position`) when `use_normals` and the rows have them, else Eq. (4)'s bearing rows. */
+TranslationStep estimateTranslation(const TranslationRows& rows, const ResampledScan& current,
+                                    const ResidualSelection& selection, bool use_normals,
+                                    const Eigen::Vector2d& position = Eigen::Vector2d::Zero());
 
 /** \brief Solves H^T W H (dx, dy) = H^T W dr, dr_j = r_ref,j - r_cur,j, over the usable reference
   * bearings j, with the rows of Eq. (4) H_j = (cos phi_j, sin phi_j); or when `normals` is given (one per
