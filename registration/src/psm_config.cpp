@@ -36,7 +36,10 @@ SensorDefaults sensorDefaults(SensorModel model) {
     case SensorModel::kSickLms200_181: return {10.0, 40, 20, 5};
     case SensorModel::kHokuyoUrg04lx: return {5.3, 200, 80, 14};
     case SensorModel::kHokuyoUtm30lx: return {7.0, 300, 200, 20};
-    case SensorModel::kSickLms200_361: return scaledLms200(sensorSpec(model).geometry, 10.0);
+    // At 0.5 deg the LMS200 runs in its cm-resolution (80 m) mode, as in the MIT CSAIL and Radish logs;
+    // the 10 m cap would drop the far walls that fix the translation along corridors. 30 m is the
+    // LMS200's rated range at 10% reflectivity.
+    case SensorModel::kSickLms200_361: return scaledLms200(sensorSpec(model).geometry, 30.0);
     case SensorModel::kHokuyoUtm30lx_181: return scaledLms200(sensorSpec(model).geometry, 7.0);
   }
   throw std::invalid_argument("unknown sensor model");

@@ -116,7 +116,9 @@ struct PsmConfig {
   * LMS200 (181): 10 m, 40, 20, 5; URG-04LX: 5.3 m, 200, 80, 14; UTM-30LX (1081): 7 m, 300, 200, 20.
   * Models without a reference entry scale the LMS200 preset to their beam spacing (window 20 deg and
   * refine window 5 deg worth of beams, min_valid_points 40/181 of the beams) and keep its 10 m, except the
-  * 181-beam UTM-30LX, which keeps the UTM-30LX cap of 7 m.
+  * 181-beam UTM-30LX, which keeps the UTM-30LX cap of 7 m, and the 361-beam LMS200, capped at 30 m: at
+  * 0.5 deg the LMS200 runs in its 80 m mode (the MIT CSAIL and Radish logs), and a 10 m cap drops the far
+  * walls that fix the translation along a corridor.
   */
 PsmConfig psmPreset(SensorModel model);
 
