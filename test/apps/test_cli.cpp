@@ -424,26 +424,38 @@ TEST_F(CliTest, ConvertBagWritesOnePcdPerLaserScan) {
 
 // --- scripts/main-job.sh ----------------------------------------------------------------------------
 
-TEST_F(CliTest, MainJobPrintsEveryPairAndMethodBesideTheTruth) {
+TEST_F(CliTest, MainJobPrintsEveryRelationAndMethodBesideTheTruth) {
   const fs::path repo = fs::path(POLARSCAN_DATA_DIR).parent_path();
-  const auto truth = readTsv(repo / "data" / "mit-csail" / "pairs" / "truth.tsv");
-  ASSERT_GT(truth.size(), 1u);
+  std::ifstream relations(repo / "data" / "mit-csail" / "mit-csail_extract.relations");
+  std::size_t relation_count = 0;
+  for (std::string line; std::getline(relations, line);)
+    if (!line.empty() && line[0] != '#') ++relation_count;
+  ASSERT_GT(relation_count, 1u);
   const CliResult r = shell("POLARSCAN=" + std::string(POLARSCAN_CLI) + " bash " + (repo / "scripts" / "main-job.sh").string());
   ASSERT_EQ(r.status, 0) << r.err;
-  for (std::size_t i = 1; i < truth.size(); ++i) {
-    for (const std::string method : {"psm", "psm+linear", "icp"}) {
-      const std::string row_start = "\n" + truth[i][0] + std::string(16 - truth[i][0].size() + 1, ' ') + method + " ";
-      const auto at = r.out.find(row_start);
-      ASSERT_NE(at, std::string::npos) << row_start << " missing from:\n" << r.out;
-      std::istringstream row(r.out.substr(at + 1, r.out.find('\n', at + 1) - at - 1));
-      std::string id, label;
-      double x, y, th, true_x, true_y, true_th;
-      row >> id >> label >> x >> y >> th >> true_x >> true_y >> true_th;
-      EXPECT_NEAR(true_x, std::stod(truth[i][2]), 1e-4) << id;
-      EXPECT_NEAR(true_y, std::stod(truth[i][3]), 1e-4) << id;
-      EXPECT_NEAR(true_th, std::stod(truth[i][4]) * 180 / M_PI, 1e-3) << id;
+  // One row per relation: "<n> <t1>-<t2>" then "err_t / err_theta" for odometry, psm, psm+linear, icp.
+  std::istringstream out(r.out);
+  std::size_t rows = 0;
+  for (std::string line; std::getline(out, line);) {
+    std::istringstream row(line);
+    std::size_t n = 0;
+    std::string id;
+    if (!(row >> n >> id) || id.find('-') == std::string::npos || n != rows + 1) continue;
+    ++rows;
+    for (int method = 0; method < 4; ++method) {
+      double err_t = -1, err_r = -1;
+      std::string slash;
+      row >> err_t >> slash >> err_r;
+      ASSERT_EQ(slash, "/") << line;
+      EXPECT_GE(err_t, 0.0) << line;
+      EXPECT_GE(err_r, 0.0) << line;
+      row >> std::ws;
+      if (row.peek() == '*') row.get();
     }
   }
+  EXPECT_EQ(rows, relation_count) << r.out;
+  for (const std::string method : {"odometry", "psm ", "psm+linear", "icp "})
+    EXPECT_NE(r.out.find("\n" + method), std::string::npos) << method << " summary row missing:\n" << r.out;
 }
 
 // --- restore ---------------------------------------------------------------------------------------
