@@ -32,15 +32,23 @@ void medianFilterRanges(const std::vector<float>& in, int window, std::vector<fl
   const long n = static_cast<long>(in.size());
   out.resize(in.size());
   const float inf = std::numeric_limits<float>::infinity();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
   if (window == 5 && n >= 2) {  // the reference width, the common case
-    const auto at = [&](long k) {
-      const float r = in[static_cast<std::size_t>(std::clamp(k, 0L, n - 1))];
-      return std::isfinite(r) ? r : inf;
-    };
-    for (long i = 0; i < n; ++i) {
-      const float median = medianOfFive(at(i - 2), at(i - 1), at(i), at(i + 1), at(i + 2));
-      out[static_cast<std::size_t>(i)] = std::isfinite(median) ? median : std::numeric_limits<float>::quiet_NaN();
+    // Branch-free (the interior loop vectorises): NaN and -inf read as +inf, a +inf median is no return.
+    const auto finite = [inf](float r) { return std::abs(r) < inf ? r : inf; };
+    const float* r = in.data();
+    float* o = out.data();
+    for (long i = 2; i + 2 < n; ++i) {
+      const float median = medianOfFive(finite(r[i - 2]), finite(r[i - 1]), finite(r[i]), finite(r[i + 1]), finite(r[i + 2]));
+      o[i] = median < inf ? median : nan;
     }
+    const auto at = [&](long k) { return finite(r[std::clamp(k, 0L, n - 1)]); };
+    const auto end = [&](long i) {
+      const float median = medianOfFive(at(i - 2), at(i - 1), at(i), at(i + 1), at(i + 2));
+      o[i] = median < inf ? median : nan;
+    };
+    for (long i = 0; i < std::min(2L, n); ++i) end(i);
+    for (long i = std::max(2L, n - 2); i < n; ++i) end(i);
     return;
   }
   const long half = std::max(0, window / 2);
@@ -55,7 +63,7 @@ void medianFilterRanges(const std::vector<float>& in, int window, std::vector<fl
       buffer[j] = v;
     }
     const float median = buffer[half];
-    out[static_cast<std::size_t>(i)] = std::isfinite(median) ? median : std::numeric_limits<float>::quiet_NaN();
+    out[static_cast<std::size_t>(i)] = std::isfinite(median) ? median : nan;
   }
 }
 

@@ -14,69 +14,78 @@ namespace {
 
 constexpr long kMaxNormalHalfWidth = 50;
 
-Eigen::Vector2f beamPoint(const PreprocessedScan& scan, const BeamTable& beams, long k) {
-  const std::size_t i = static_cast<std::size_t>(k);
-  return Eigen::Vector2f(scan.range[i] * beams.cos[i], scan.range[i] * beams.sin[i]);
-}
-
 }  // namespace
 
 void estimateSurfaceNormals(const PreprocessedScan& reference, const BeamTable& reference_beams, double span,
                             std::vector<Eigen::Vector2f>& normals) {
-  const long n = static_cast<long>(reference.range.size());
-  normals.assign(reference.range.size(), Eigen::Vector2f::Zero());
-  // Prefix sums of x, y, xx, xy, yy make each window's line fit O(1).
-  std::vector<Eigen::Matrix<double, 5, 1>> prefix(reference.range.size() + 1, Eigen::Matrix<double, 5, 1>::Zero());
-  for (long k = 0; k < n; ++k) {
-    Eigen::Matrix<double, 5, 1> m = Eigen::Matrix<double, 5, 1>::Zero();
-    if (reference.segment[static_cast<std::size_t>(k)] != 0) {
-      const Eigen::Vector2f p = beamPoint(reference, reference_beams, k);
-      m << p.x(), p.y(), p.x() * p.x(), p.x() * p.y(), p.y() * p.y();
+  const std::size_t size = reference.range.size();
+  const long n = static_cast<long>(size);
+  normals.assign(size, Eigen::Vector2f::Zero());
+  const int* segment = reference.segment.data();
+  // The beams' points, and prefix sums of x, y, xx, xy, yy over segment readings, which make each
+  // window's line fit O(1).
+  std::vector<float> px(size), py(size);
+  for (std::size_t k = 0; k < size; ++k) {
+    px[k] = reference.range[k] * reference_beams.cos[k];
+    py[k] = reference.range[k] * reference_beams.sin[k];
+  }
+  std::vector<double> prefix(5 * (size + 1));
+  double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0, syy = 0.0;
+  for (std::size_t k = 0; k < size; ++k) {
+    if (segment[k] != 0) {
+      const float x = px[k], y = py[k];
+      sx += x;
+      sy += y;
+      sxx += x * x;
+      sxy += x * y;
+      syy += y * y;
     }
-    prefix[static_cast<std::size_t>(k + 1)] = prefix[static_cast<std::size_t>(k)] + m;
+    double* p = &prefix[5 * (k + 1)];
+    p[0] = sx;
+    p[1] = sy;
+    p[2] = sxx;
+    p[3] = sxy;
+    p[4] = syy;
   }
   // Segment bounds per beam, then for each beam the smallest half-width h whose window
   // [max(j - h, first), min(j + h, last)] spans `span` (or reaches the segment or kMaxNormalHalfWidth).
   // The half-width of a neighbour is a good start, so the search is amortised O(1) per beam.
-  std::vector<long> first(reference.range.size()), last(reference.range.size());
-  for (long k = 0; k < n; ++k)
-    first[static_cast<std::size_t>(k)] =
-        k > 0 && reference.segment[static_cast<std::size_t>(k)] == reference.segment[static_cast<std::size_t>(k - 1)]
-            ? first[static_cast<std::size_t>(k - 1)]
-            : k;
-  for (long k = n - 1; k >= 0; --k)
-    last[static_cast<std::size_t>(k)] =
-        k + 1 < n && reference.segment[static_cast<std::size_t>(k)] == reference.segment[static_cast<std::size_t>(k + 1)]
-            ? last[static_cast<std::size_t>(k + 1)]
-            : k;
+  std::vector<long> first(size), last(size);
+  for (long k = 0; k < n; ++k) first[k] = k > 0 && segment[k] == segment[k - 1] ? first[k - 1] : k;
+  for (long k = n - 1; k >= 0; --k) last[k] = k + 1 < n && segment[k] == segment[k + 1] ? last[k + 1] : k;
   const float span2 = static_cast<float>(span * span);
   long h = 1;
   for (long j = 0; j < n; ++j) {
-    if (reference.segment[static_cast<std::size_t>(j)] == 0) continue;
-    const long f = first[static_cast<std::size_t>(j)], l = last[static_cast<std::size_t>(j)];
+    if (segment[j] == 0) continue;
+    const long f = first[j], l = last[j];
     const auto done = [&](long half) {
       const long lo = std::max(j - half, f), hi = std::min(j + half, l);
       if (half >= kMaxNormalHalfWidth || (lo == f && hi == l)) return true;
-      return hi - lo >= 2 &&
-             (beamPoint(reference, reference_beams, hi) - beamPoint(reference, reference_beams, lo)).squaredNorm() >= span2;
+      if (hi - lo < 2) return false;
+      const float dx = px[hi] - px[lo], dy = py[hi] - py[lo];
+      return dx * dx + dy * dy >= span2;
     };
-    h = (j > 0 && first[static_cast<std::size_t>(j - 1)] == f) ? std::max(1L, h) : 1;
+    h = (j > 0 && first[j - 1] == f) ? std::max(1L, h) : 1;
     while (!done(h)) ++h;
     while (h > 1 && done(h - 1)) --h;
     const long lo = std::max(j - h, f), hi = std::min(j + h, l);
     if (hi - lo < 2) continue;
-    const Eigen::Matrix<double, 5, 1> m =
-        prefix[static_cast<std::size_t>(hi + 1)] - prefix[static_cast<std::size_t>(lo)];
+    const double* upper = &prefix[5 * (hi + 1)];
+    const double* lower = &prefix[5 * lo];
     const double count = static_cast<double>(hi - lo + 1);
-    const double mx = m(0) / count, my = m(1) / count;
-    const double sxx = m(2) / count - mx * mx, sxy = m(3) / count - mx * my, syy = m(4) / count - my * my;
-    // The normal is the eigenvector of the smaller eigenvalue of [sxx sxy; sxy syy] (no trigonometry).
-    const double smallest = 0.5 * (sxx + syy) - std::hypot(0.5 * (sxx - syy), sxy);
-    const Eigen::Vector2d a(sxy, smallest - sxx), b(smallest - syy, sxy);
-    const Eigen::Vector2d normal = a.squaredNorm() > b.squaredNorm() ? a : b;
-    const double length = normal.norm();
+    const double mx = (upper[0] - lower[0]) / count, my = (upper[1] - lower[1]) / count;
+    const double cxx = (upper[2] - lower[2]) / count - mx * mx;
+    const double cxy = (upper[3] - lower[3]) / count - mx * my;
+    const double cyy = (upper[4] - lower[4]) / count - my * my;
+    // The normal is the eigenvector of the smaller eigenvalue of [cxx cxy; cxy cyy] (no trigonometry).
+    const double half_difference = 0.5 * (cxx - cyy);
+    const double smallest = 0.5 * (cxx + cyy) - std::sqrt(half_difference * half_difference + cxy * cxy);
+    const double ax = cxy, ay = smallest - cxx, bx = smallest - cyy, by = cxy;
+    const bool use_a = ax * ax + ay * ay > bx * bx + by * by;
+    const double nx = use_a ? ax : bx, ny = use_a ? ay : by;
+    const double length = std::sqrt(nx * nx + ny * ny);
     if (!(length > 0.0)) continue;
-    normals[static_cast<std::size_t>(j)] = (normal / length).cast<float>();
+    normals[static_cast<std::size_t>(j)] = Eigen::Vector2f(static_cast<float>(nx / length), static_cast<float>(ny / length));
   }
 }
 
