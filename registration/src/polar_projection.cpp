@@ -64,17 +64,15 @@ void coverPairs(std::size_t n, int m, float max_span, const int* seg, const floa
     const float a = index[i - 1], b = index[i];
     const float ra = range[i - 1], rb = range[i];
     const bool occluded = b < a;  // the surface is seen from behind
-    const float t0 = occluded ? b : a, t1 = occluded ? a : b;
+    const float t0 = std::min(a, b), t1 = std::max(a, b);
     const float r0 = occluded ? rb : ra, r1 = occluded ? ra : rb;
     const float span = t1 - t0;
     const bool joined = (seg[i] != 0) & (seg[i] == seg[i - 1]) & !(span > max_span);
     // A reading that projects onto a reference bearing up to rounding still covers it. The bounds are
     // clamped to [-1, m] (NaN to -1) before the integer ceil / floor, which covers the same beams.
     float lo = t0 - kOnBearing, hi = t1 + kOnBearing;
-    lo = lo > -1.0f ? lo : -1.0f;
-    lo = lo < beams ? lo : beams;
-    hi = hi > -1.0f ? hi : -1.0f;
-    hi = hi < beams ? hi : beams;
+    lo = std::min(beams, std::max(-1.0f, lo));
+    hi = std::min(beams, std::max(-1.0f, hi));
     const int lo_int = static_cast<int>(lo), hi_int = static_cast<int>(hi);
     const int j0 = lo_int + (lo > static_cast<float>(lo_int) ? 1 : 0);
     const int j1 = hi_int - (hi < static_cast<float>(hi_int) ? 1 : 0);

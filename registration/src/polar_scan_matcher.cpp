@@ -191,7 +191,7 @@ PsmResult PolarScanMatcher::match(const PolarScan& current, const Eigen::Vector3
   result.pose = pose;
   projectAndResample(pose);
   const MatchQuality quality =
-      evaluateMatch(reference_, reference_beams_, reference_normals_, resampled_, pose, select, m.residual_sigma_floor);
+      evaluateMatch(translation_rows_, resampled_, pose, select, m.residual_sigma_floor);
   result.mean_residual = quality.mean_residual;
   result.used_bearings = quality.used;
   result.covariance = quality.covariance;

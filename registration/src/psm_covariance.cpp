@@ -89,45 +89,58 @@ void estimateSurfaceNormals(const PreprocessedScan& reference, const BeamTable& 
   }
 }
 
-MatchQuality evaluateMatch(const PreprocessedScan& reference, const BeamTable& reference_beams,
-                           const std::vector<Eigen::Vector2f>& normals, const ResampledScan& current,
-                           const Eigen::Vector3d& pose, const ResidualSelection& selection, double sigma_floor) {
+MatchQuality evaluateMatch(const TranslationRows& rows, const ResampledScan& current, const Eigen::Vector3d& pose,
+                           const ResidualSelection& selection, double sigma_floor) {
   MatchQuality quality;
-  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+  // Branch-free over all beams (unused ones get weight 0) so that the loop vectorises.
+  const ResidualBounds bounds(selection);
+  const double c = selection.weighting_factor;
   double abs_sum = 0.0, weight_sum = 0.0, weighted_sq = 0.0;
-  std::size_t rows = 0;
-  for (std::size_t j = 0; j < reference.range.size(); ++j) {
-    const float dr = reference.range[j] - current.range[j];
-    if (!selection.usable(reference.valid[j] != 0, current.flags[j], current.range[j], dr)) continue;
-    ++quality.used;
-    abs_sum += std::abs(dr);
-    const double w = selection.weight(dr);
+  WeightedOuterSum information;
+  int used = 0, normal_rows = 0;
+  const std::size_t n = rows.range.size();
+  for (std::size_t j = 0; j < n; ++j) {
+    const float r = current.range[j];
+    const float dr = rows.range[j] - r;
+    const bool use = bounds.usable(rows.valid[j], current.flags[j], r, dr);
+    used += use;
+    const float d = use ? dr : 0.0f;
+    abs_sum += std::abs(d);
+    const double w = c / (static_cast<double>(d) * d + c) * (use ? 1.0 : 0.0);
     weight_sum += w;
-    weighted_sq += w * dr * dr;
-    const Eigen::Vector2d nrm = normals[j].cast<double>();
-    const Eigen::Vector2d u(reference_beams.cos[j], reference_beams.sin[j]);
-    const double incidence = nrm.dot(u);
-    if (std::abs(incidence) < kMinIncidenceCosine) continue;
-    const Eigen::Vector2d lever = reference.range[j] * u - pose.head<2>();
-    const Eigen::Vector3d h = Eigen::Vector3d(nrm.x(), nrm.y(), nrm.dot(Eigen::Vector2d(-lever.y(), lever.x()))) / incidence;
-    information += w * h * h.transpose();
-    ++rows;
+    weighted_sq += w * d * d;
+    normal_rows += use & (rows.normal_row[j] != 0.0);
+    const double wn = w * rows.normal_row[j];
+    const double lever_x = rows.px[j] - pose.x(), lever_y = rows.py[j] - pose.y();
+    const double h0 = rows.nx[j] / rows.incidence[j], h1 = rows.ny[j] / rows.incidence[j];
+    const double h2 = (rows.nx[j] * -lever_y + rows.ny[j] * lever_x) / rows.incidence[j];
+    information.add(wn, h0, h1, h2);
   }
+  quality.used = static_cast<std::size_t>(used);
+  const std::size_t rows_used = static_cast<std::size_t>(normal_rows);
   if (quality.used == 0) {
     quality.mean_residual = std::numeric_limits<double>::quiet_NaN();
     return quality;
   }
   quality.mean_residual = abs_sum / static_cast<double>(quality.used);
-  quality.translation_condition = eigenvalueRatio(information(0, 0), information(0, 1), information(1, 1));
-  if (rows < 3) return quality;
+  quality.translation_condition = eigenvalueRatio(information.s00, information.s01, information.s11);
+  if (rows_used < 3) return quality;
   const double dof = static_cast<double>(quality.used) / std::max(1.0, static_cast<double>(quality.used) - 3.0);
   const double sigma2 = std::max(sigma_floor * sigma_floor, dof * weighted_sq / weight_sum);
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(information);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(information.matrix());
   const double largest = eig.eigenvalues().maxCoeff();
   if (!(largest > 0.0)) return quality;
   const Eigen::Vector3d inverse = eig.eigenvalues().cwiseMax(1e-9 * largest).cwiseInverse();
   quality.covariance = sigma2 * eig.eigenvectors() * inverse.asDiagonal() * eig.eigenvectors().transpose();
   return quality;
+}
+
+MatchQuality evaluateMatch(const PreprocessedScan& reference, const BeamTable& reference_beams,
+                           const std::vector<Eigen::Vector2f>& normals, const ResampledScan& current,
+                           const Eigen::Vector3d& pose, const ResidualSelection& selection, double sigma_floor) {
+  TranslationRows rows;
+  rows.build(reference, reference_beams, &normals);
+  return evaluateMatch(rows, current, pose, selection, sigma_floor);
 }
 
 }  // namespace polarscan

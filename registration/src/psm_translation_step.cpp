@@ -26,6 +26,11 @@ float floatAtOrAbove(double d) {
 
 }  // namespace
 
+ResidualBounds::ResidualBounds(const ResidualSelection& selection)
+    : range_min(floatAtOrBelow(selection.range_min)),
+      range_max(floatAtOrAbove(selection.range_max)),
+      max_error(floatAtOrAbove(selection.max_error)) {}
+
 void TranslationRows::build(const PreprocessedScan& reference, const BeamTable& reference_beams,
                             const std::vector<Eigen::Vector2f>* normals) {
   const std::size_t n = reference.range.size();
@@ -33,6 +38,7 @@ void TranslationRows::build(const PreprocessedScan& reference, const BeamTable& 
   range.resize(n);
   for (auto* v : {&ux, &uy, &px, &py, &nx, &ny, &incidence}) v->resize(n);
   one.assign(n, 1.0);
+  normal_row.assign(n, 0.0);
   has_normals = normals != nullptr;
   for (std::size_t j = 0; j < n; ++j) {
     range[j] = reference.valid[j] ? reference.range[j] : 0.0f;
@@ -50,6 +56,7 @@ void TranslationRows::build(const PreprocessedScan& reference, const BeamTable& 
       nx[j] = nrm.x();
       ny[j] = nrm.y();
       incidence[j] = c;
+      normal_row[j] = 1.0;
     }
   }
 }
@@ -59,10 +66,7 @@ TranslationStep estimateTranslation(const TranslationRows& rows, const Resampled
                                     const Eigen::Vector2d& position) {
   TranslationStep step;
   use_normals = use_normals && rows.has_normals;
-  // Float bounds equivalent to selection.usable's double comparisons, so the loop stays in float.
-  const float range_min = floatAtOrBelow(selection.range_min);
-  const float range_max = floatAtOrAbove(selection.range_max);
-  const float max_error = floatAtOrAbove(selection.max_error);
+  const ResidualBounds bounds(selection);
   const double c = selection.weighting_factor;
   const std::size_t n = rows.range.size();
   const double* h0 = use_normals ? rows.nx.data() : rows.ux.data();
@@ -70,13 +74,14 @@ TranslationStep estimateTranslation(const TranslationRows& rows, const Resampled
   const double* scale = use_normals ? rows.incidence.data() : rows.one.data();
   // Upper triangle of H^T W H and H^T W e. Branch-free over all beams (unused ones get weight 0) so that
   // the loop vectorises; with bearing rows the rotation column is computed but not used.
-  double a00 = 0, a01 = 0, a02 = 0, a11 = 0, a12 = 0, a22 = 0, b0 = 0, b1 = 0, b2 = 0;
+  WeightedOuterSum a;
+  double b0 = 0, b1 = 0, b2 = 0;
   int common = 0, used = 0;
   for (std::size_t j = 0; j < n; ++j) {
     const float r = current.range[j];
     const float dr = rows.range[j] - r;
     const bool both = (rows.valid[j] != 0) & (current.flags[j] == 0);
-    const bool use = both & (r > range_min) & (r < range_max) & (std::abs(dr) < max_error);
+    const bool use = bounds.usable(rows.valid[j], current.flags[j], r, dr);
     common += both;
     used += use;
     const double d = use ? dr : 0.0f;
@@ -84,33 +89,26 @@ TranslationStep estimateTranslation(const TranslationRows& rows, const Resampled
     // Perpendicular distance (n . u) dr = n . (dt + dtheta perp(p - t)), p the reference point.
     const double e = d * scale[j];
     const double h2 = h0[j] * -(rows.py[j] - position.y()) + h1[j] * (rows.px[j] - position.x());
-    const double w0 = w * h0[j], w1 = w * h1[j], w2 = w * h2;
-    a00 += w0 * h0[j];
-    a01 += w0 * h1[j];
-    a02 += w0 * h2;
-    a11 += w1 * h1[j];
-    a12 += w1 * h2;
-    a22 += w2 * h2;
-    b0 += w0 * e;
-    b1 += w1 * e;
-    b2 += w2 * e;
+    a.add(w, h0[j], h1[j], h2);
+    b0 += w * h0[j] * e;
+    b1 += w * h1[j] * e;
+    b2 += w * h2 * e;
   }
   step.common = static_cast<std::size_t>(common);
   step.used = static_cast<std::size_t>(used);
   if (step.used == 0) return step;
-  step.condition = eigenvalueRatio(a00, a01, a11);
+  step.condition = eigenvalueRatio(a.s00, a.s01, a.s11);
   if (use_normals) {
-    Eigen::Matrix3d a;
-    a << a00, a01, a02, a01, a11, a12, a02, a12, a22;
-    const Eigen::Vector3d x = a.ldlt().solve(Eigen::Vector3d(b0, b1, b2));
-    if (!(a.determinant() > 0.0)) return step;
+    const Eigen::Matrix3d system = a.matrix();
+    const Eigen::Vector3d x = system.ldlt().solve(Eigen::Vector3d(b0, b1, b2));
+    if (!(system.determinant() > 0.0)) return step;
     step.correction = x.head<2>();
     step.rotation = x.z();
     return step;
   }
-  const double det = a00 * a11 - a01 * a01;
+  const double det = a.s00 * a.s11 - a.s01 * a.s01;
   if (!(det > 0.0)) return step;
-  step.correction = Eigen::Vector2d((a11 * b0 - a01 * b1) / det, (a00 * b1 - a01 * b0) / det);
+  step.correction = Eigen::Vector2d((a.s11 * b0 - a.s01 * b1) / det, (a.s00 * b1 - a.s01 * b0) / det);
   return step;
 }
 

@@ -39,6 +39,10 @@ struct MatchQuality {
   * Eq. (4)'s approximation, this Jacobian loses its along-corridor column in a featureless corridor, so its
   * translation condition detects the singular case and the covariance grows along the corridor.
   */
+MatchQuality evaluateMatch(const TranslationRows& rows, const ResampledScan& current, const Eigen::Vector3d& pose,
+                           const ResidualSelection& selection, double sigma_floor);
+
+/** \brief evaluateMatch on rows built from `reference`, `reference_beams` and `normals`. */
 MatchQuality evaluateMatch(const PreprocessedScan& reference, const BeamTable& reference_beams,
                            const std::vector<Eigen::Vector2f>& normals, const ResampledScan& current,
                            const Eigen::Vector3d& pose, const ResidualSelection& selection, double sigma_floor);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -24,6 +25,36 @@ struct ResidualSelection {
   }
   /** \brief w = C / (dr^2 + C). */
   double weight(double dr) const { return weighting_factor / (dr * dr + weighting_factor); }
+};
+
+/** \brief sum of w h h^T over rows h = (h0, h1, h2), accumulated by hand so that the loops vectorise. */
+struct WeightedOuterSum {
+  double s00 = 0, s01 = 0, s02 = 0, s11 = 0, s12 = 0, s22 = 0;
+
+  void add(double w, double h0, double h1, double h2) {
+    const double w0 = w * h0, w1 = w * h1, w2 = w * h2;
+    s00 += w0 * h0;
+    s01 += w0 * h1;
+    s02 += w0 * h2;
+    s11 += w1 * h1;
+    s12 += w1 * h2;
+    s22 += w2 * h2;
+  }
+  Eigen::Matrix3d matrix() const {
+    Eigen::Matrix3d m;
+    m << s00, s01, s02, s01, s11, s12, s02, s12, s22;
+    return m;
+  }
+};
+
+/** \brief ResidualSelection::usable in float for branch-free loops: bounds rounded outwards to floats so
+  * that every comparison gives exactly the result of the double one. */
+struct ResidualBounds {
+  explicit ResidualBounds(const ResidualSelection& selection);
+  bool usable(std::uint8_t reference_valid, std::uint8_t f, float r, float dr) const {
+    return (reference_valid != 0) & (f == 0) & (r > range_min) & (r < range_max) & (std::abs(dr) < max_error);
+  }
+  float range_min, range_max, max_error;
 };
 
 /** \brief One weighted least-squares translation step, Eqs. (3)-(4). */
@@ -52,6 +83,8 @@ struct TranslationRows {
   std::vector<double> nx, ny, incidence;
   /** \brief 1 per beam: the right-hand-side factor of the bearing rows. */
   std::vector<double> one;
+  /** \brief 1 where the beam has a usable normal (|n . u| >= kMinIncidenceCosine), else 0. */
+  std::vector<double> normal_row;
   /** \brief False when built without normals (nx, ny, incidence then hold u and 1). */
   bool has_normals = false;
 
