@@ -7,6 +7,7 @@ const char* toString(RunOutcome outcome) {
     case RunOutcome::kRestored: return "restored";
     case RunOutcome::kNoLeftNeighbour: return "no-left-neighbour";
     case RunOutcome::kNoRightNeighbour: return "no-right-neighbour";
+    case RunOutcome::kNotOccluding: return "not-occluding";
   }
   return "unknown";
 }

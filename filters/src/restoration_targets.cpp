@@ -19,8 +19,8 @@ void TargetParameters::validate() const {
 
 namespace {
 
-/** Table 3, lines 5-13, inside one segment (corrected flag logic, see the header). */
-void findGradientRuns(const Segment& s, const std::vector<double>& gradient, double p,
+/** Table 3, lines 5-13, inside one segment (corrected flag logic and size bound, see the header). */
+void findGradientRuns(const Segment& s, const std::vector<double>& gradient, double p, double max_points,
                       std::vector<RestorationTarget>& targets) {
   const auto peak = [&](std::size_t j) { return std::abs(gradient[j]) >= p; };  // Eq. (14)
   bool open = false;  // the flag X
@@ -33,12 +33,12 @@ void findGradientRuns(const Segment& s, const std::vector<double>& gradient, dou
     }
     std::size_t cluster_end = j;  // consecutive peaks are one turn
     while (cluster_end + 1 < s.last && peak(cluster_end + 1)) ++cluster_end;
-    if (!open) {
-      a = j;  // the first turn leaves the static surface after point j
-      open = true;
-    } else {
+    if (open && static_cast<double>(cluster_end - a) <= max_points) {  // a+1..cluster_end, at most c2 N points
       targets.push_back(RestorationTarget{a + 1, cluster_end, TargetReason::kCurvatureGradient});
       open = false;
+    } else {  // the first turn leaves the static surface after point j; a run too wide for an obstacle
+      a = j;  // is static structure between two corners, and its closing turn may open the next run
+      open = true;
     }
     j = cluster_end + 1;
   }
@@ -56,7 +56,7 @@ void findRestorationTargets(const ScanSegmentation& segmentation, const Curvatur
     if (parameters.c1 * n <= l && l <= parameters.c2 * n)  // Eq. (13)
       targets.push_back(RestorationTarget{s.first, s.last, TargetReason::kSegmentSize});
     else
-      findGradientRuns(s, curvature.gradient, parameters.gradient_threshold, targets);
+      findGradientRuns(s, curvature.gradient, parameters.gradient_threshold, parameters.c2 * n, targets);
   }
 }
 

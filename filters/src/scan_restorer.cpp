@@ -1,10 +1,19 @@
 #include <polarscan/filters/scan_restorer.h>
 
+#include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 #include <polarscan/filters/bearing_resampling.h>
 
 namespace polarscan {
+
+namespace {
+
+/** Floor of the occlusion test's 3 sigma [m], for sigma = 0 (noise-free scans in float clouds). */
+constexpr double kMinOcclusionTolerance = 0.001;
+
+}  // namespace
 
 void RestorationParameters::validate(double angle_increment) const {
   segmentation.validate(angle_increment);
@@ -44,9 +53,8 @@ const ScanPoints& ScanRestorer::restore(const PolarScan& scan) {
                          diagnostics_.targets);
   markTargets(n);
   restoreRuns();
-  if (parameters_.resample_to_bearing_grid)
-    for (const RestorationRun& run : diagnostics_.runs)
-      if (run.outcome == RunOutcome::kRestored) resampleRun(run);
+  for (RestorationRun& run : diagnostics_.runs)
+    if (run.outcome == RunOutcome::kRestored) finishRun(run);
   return output_;
 }
 
@@ -85,7 +93,30 @@ void ScanRestorer::restoreRuns() {
   }
 }
 
-void ScanRestorer::resampleRun(const RestorationRun& run) {
+void ScanRestorer::finishRun(RestorationRun& run) {
+  crossRestoredSurface(run);
+  if (!passesInFrontOfMeasurements(run)) {
+    resample(run);
+    return;
+  }
+  if (run.restoration.used != Interpolation::kCartesian) {  // the chain bowed in front: try the chord
+    run.restoration.used = Interpolation::kCartesian;
+    for (std::size_t j = run.first; j <= run.last; ++j)
+      output_[j] = cartesianLinear(points_[run.first - 1], points_[run.last + 1], j, run.first, run.last);
+    crossRestoredSurface(run);
+    if (!passesInFrontOfMeasurements(run)) {
+      resample(run);
+      return;
+    }
+  }
+  run.outcome = RunOutcome::kNotOccluding;
+  for (std::size_t j = run.first; j <= run.last; ++j) {
+    output_[j] = points_[j];
+    diagnostics_.restored[j] = 0;
+  }
+}
+
+void ScanRestorer::crossRestoredSurface(const RestorationRun& run) {
   polyline_.assign(output_.begin() + static_cast<long>(run.first) - 1, output_.begin() + static_cast<long>(run.last) + 2);
   // When the vertices turn counter-clockwise one after the other as seen from the sensor (the usual
   // case), each beam crosses one edge, found by walking along with the beams; otherwise all edges.
@@ -95,6 +126,7 @@ void ScanRestorer::resampleRun(const RestorationRun& run) {
     monotonic = cross(polyline_[k], polyline_[k + 1]) > 0.0;
   const Eigen::Vector2d chord[2] = {polyline_.front(), polyline_.back()};
   std::size_t edge = 0;
+  crossings_.resize(run.last + 1 - run.first);
   for (std::size_t i = run.first; i <= run.last; ++i) {
     const Eigen::Vector2d& u = directions_[i];
     double range = 0.0;
@@ -105,8 +137,22 @@ void ScanRestorer::resampleRun(const RestorationRun& run) {
     }
     if (!hit) hit = intersectRayWithPolyline(u, polyline_.data(), polyline_.size(), range) ||
                     intersectRayWithPolyline(u, chord, 2, range);
-    if (hit) {
-      output_[i] = range * u;
+    crossings_[i - run.first] = hit ? range : std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+bool ScanRestorer::passesInFrontOfMeasurements(const RestorationRun& run) const {
+  const double tolerance = std::max(3.0 * parameters_.segmentation.sigma, kMinOcclusionTolerance);
+  for (std::size_t i = run.first; i <= run.last; ++i)
+    if (crossings_[i - run.first] < points_[i].norm() - tolerance) return true;  // NaN: no crossing, no evidence
+  return false;
+}
+
+void ScanRestorer::resample(const RestorationRun& run) {
+  if (!parameters_.resample_to_bearing_grid) return;
+  for (std::size_t i = run.first; i <= run.last; ++i) {
+    if (std::isfinite(crossings_[i - run.first])) {
+      output_[i] = crossings_[i - run.first] * directions_[i];
     } else {  // the restored surface does not cross this bearing: keep the measurement
       output_[i] = points_[i];
       diagnostics_.restored[i] = 0;

@@ -56,6 +56,29 @@ struct DoorScene {
   }
 };
 
+/** A rectangular room seen from inside, looking along +x at its back wall x = depth [m] from corner to
+  * corner; the side walls y = +-half_width [m] run back behind the sensor. */
+inline simulation::Scene roomScene(double depth = 4.0, double half_width = 2.0) {
+  simulation::Scene scene;
+  scene.walls.push_back({{-1.0, -half_width}, {depth, -half_width}});
+  scene.walls.push_back({{depth, -half_width}, {depth, half_width}});
+  scene.walls.push_back({{depth, half_width}, {-1.0, half_width}});
+  return scene;
+}
+
+/** A wall along x = wall_x [m] with a recess `width` [m] wide and `depth` [m] deep centred on the x axis. */
+inline simulation::Scene recessScene(double wall_x = 3.0, double width = 0.4, double depth = 0.3) {
+  simulation::Scene scene;
+  const double h = 0.5 * width;
+  const double back = wall_x + depth;
+  scene.walls.push_back({{wall_x, -6.0}, {wall_x, -h}});
+  scene.walls.push_back({{wall_x, -h}, {back, -h}});
+  scene.walls.push_back({{back, -h}, {back, h}});
+  scene.walls.push_back({{back, h}, {wall_x, h}});
+  scene.walls.push_back({{wall_x, h}, {wall_x, 6.0}});
+  return scene;
+}
+
 /** A regular polygon of `sides` walls, circumradius `radius` [m], around the origin: every turn is
   * 360 / sides deg. */
 inline simulation::Scene polygonScene(int sides, double radius) {

@@ -243,6 +243,27 @@ TEST(RestorationTargets, GradientRunsInsideOtherSegments) {
   EXPECT_EQ(t[1].last, 46u);
 }
 
+TEST(RestorationTargets, GradientRunsWiderThanC2NAreStaticStructure) {
+  ScanSegmentation s;
+  s.segments = {{0, 99}};
+  CurvatureFunction c;
+  c.gradient.assign(100, 0.0);
+  c.gradient[10] = 90 * kDeg;   // a corner ...
+  c.gradient[50] = 90 * kDeg;   // ... and the next one: 11..50 is 40 points > c2 N = 6.2, not a target;
+  c.gradient[55] = -60 * kDeg;  // this corner opens the next run, closed here: 51..55 (5 points)
+  TargetParameters p;
+  std::vector<RestorationTarget> t;
+  findRestorationTargets(s, c, 100, p, t);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].first, 51u);
+  EXPECT_EQ(t[0].last, 55u);
+  p.c2 = 0.4;  // 40 points fit: the wall between the corners becomes the target
+  findRestorationTargets(s, c, 100, p, t);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].first, 11u);
+  EXPECT_EQ(t[0].last, 50u);
+}
+
 TEST(RestorationTargets, FlagDoesNotCarryOverIntoTheNextSegment) {
   ScanSegmentation s;
   s.segments = {{0, 49}, {50, 99}};

@@ -207,6 +207,39 @@ TEST(ScanRestorationStatic, ScanWithoutSmallSegmentsOrSharpTurnsIsReturnedUnchan
   }
 }
 
+TEST(ScanRestorationStatic, RoomSeenCornerToCornerIsReturnedUnchanged) {
+  // Two 90 deg turns inside one segment with the 53-beam back wall between them: wider than c2 N, so
+  // the gradient rule does not take the wall for a door.
+  const PolarScan scan = simulation::castScan(test::roomScene(), simulation::Pose2{}, simulation::RangeSensor{});
+  for (Interpolation i : kAllInterpolations) {
+    ScanRestoration<pcl::PointXYZ> f;
+    f.setInterpolation(i);
+    const Cloud out = restore(f, scan);
+    const RestorationDiagnostics& d = f.getDiagnostics();
+    ASSERT_EQ(d.segmentation.segments.size(), 1u) << "the corners must not break the segment";
+    EXPECT_TRUE(d.targets.empty()) << toString(i);
+    expectUnchanged(out, scan);
+  }
+}
+
+TEST(ScanRestorationStatic, RecessBehindTheWallIsNotOccludingAndStaysUnchanged) {
+  // The recess's mouth is two sharp turns 8 beams apart (within c2 N): a gradient target, but the
+  // chord across the mouth passes 0.3 m in front of the measured recess, which therefore hides nothing.
+  const PolarScan scan = simulation::castScan(test::recessScene(), simulation::Pose2{}, simulation::RangeSensor{});
+  for (Interpolation i : kAllInterpolations) {
+    ScanRestoration<pcl::PointXYZ> f;
+    f.setInterpolation(i);
+    const Cloud out = restore(f, scan);
+    const RestorationDiagnostics& d = f.getDiagnostics();
+    ASSERT_EQ(d.targets.size(), 1u) << toString(i);
+    EXPECT_EQ(d.targets[0].reason, TargetReason::kCurvatureGradient);
+    ASSERT_EQ(d.runs.size(), 1u);
+    EXPECT_EQ(d.runs[0].outcome, RunOutcome::kNotOccluding) << toString(i);
+    for (std::size_t k = 0; k < out.size(); ++k) EXPECT_FALSE(d.restored[k]) << k;
+    expectUnchanged(out, scan);
+  }
+}
+
 TEST(ScanRestorationEdges, NaNOnlyInputIsPassedThrough) {
   Cloud::Ptr in(new Cloud);
   in->resize(181);

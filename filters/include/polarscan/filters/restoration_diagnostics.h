@@ -13,9 +13,13 @@ enum class RunOutcome {
   kRestored,          ///< interpolated between beams first-1 and last+1
   kNoLeftNeighbour,   ///< left unchanged: beam first-1 is missing (first beam) or has no return
   kNoRightNeighbour,  ///< left unchanged: beam last+1 is missing (last beam) or has no return
+  /** left unchanged: the restored surface would pass in front of measured points of the run (by more
+    * than 3 sigma along their bearings), so they were not seen through an occluder and the run does not
+    * hide a static surface (a stretch of wall between two corners, a far wall seen through a gap) */
+  kNotOccluding,
 };
 
-/** \brief "restored", "no-left-neighbour", "no-right-neighbour". */
+/** \brief "restored", "no-left-neighbour", "no-right-neighbour", "not-occluding". */
 const char* toString(RunOutcome outcome);
 
 /** \brief A maximal run of consecutive target beams (adjacent targets are merged into one run, so

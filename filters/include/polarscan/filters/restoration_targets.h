@@ -47,6 +47,14 @@ struct TargetParameters {
   * turn back onto the wall); the run takes such a cluster in whole: it opens after the first index of an
   * opening cluster and closes at the last index of a closing one, so both anchors are static points. A run still open at the end of a segment is dropped (no anchor to restore it from),
   * and a flag never carries over into the next segment (Table 3 initialises it once, before all segments).
+  *
+  * Size bound (ours, from Appendix A): a target stands for a dynamic object, whose angular size
+  * Appendix A bounds by theta_max = c2 N beams, so a gradient run is a target only if it has at most
+  * c2 N points (the door of Figures 7-8 has 6 at N = 181). Without it any segment seen corner to
+  * corner (a room's back wall, a corridor recess) would be replaced by a chord. A closing peak that
+  * would make a wider run opens a new run instead (the wall before a door ends at a corner). Runs have
+  * at least 2 points by construction (clusters are maximal), so no lower bound is needed; c1 N is not
+  * applied (it would reject the paper's 6-point door, c1 N = 6.3).
   * Targets are returned in bearing order and never overlap.
   */
 void findRestorationTargets(const ScanSegmentation& segmentation, const CurvatureFunction& curvature,

@@ -63,7 +63,18 @@ class ScanRestorer {
  private:
   void markTargets(std::size_t beam_count);
   void restoreRuns();
-  void resampleRun(const RestorationRun& run);
+  /** The occlusion test of a restored run: when its surface passes in front of one of its measured
+    * points, the Cartesian chord instead, and when that does too, the run is left unchanged
+    * (kNotOccluding); otherwise the run is resampled onto its bearings. */
+  void finishRun(RestorationRun& run);
+  /** crossings_ := the range at which each beam of `run` crosses the restored polyline (anchor
+    * first-1, output points, anchor last+1), or the chord between the anchors; NaN where neither. */
+  void crossRestoredSurface(const RestorationRun& run);
+  /** True when a beam of `run` crosses the restored surface more than 3 sigma (Eq. 9's sigma; at
+    * least 1 mm) before its measured point: the point was seen, so that surface cannot lie there. */
+  bool passesInFrontOfMeasurements(const RestorationRun& run) const;
+  /** With resample_to_bearing_grid, restored beams take their crossings_ (or keep their measurement). */
+  void resample(const RestorationRun& run);
 
   RestorationParameters parameters_;
   RestorationDiagnostics diagnostics_;
@@ -74,6 +85,7 @@ class ScanRestorer {
   ScanPoints polyline_;
   std::vector<std::uint8_t> is_target_;
   std::vector<double> scratch_;
+  std::vector<double> crossings_;  // range of each run beam's crossing with the restored surface, NaN: none
 };
 
 }  // namespace polarscan
