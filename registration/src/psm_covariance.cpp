@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include <Eigen/Eigenvalues>
 
@@ -24,13 +25,15 @@ void estimateSurfaceNormals(const PreprocessedScan& reference, const BeamTable& 
   const int* segment = reference.segment.data();
   // The beams' points, and prefix sums of x, y, xx, xy, yy over segment readings, which make each
   // window's line fit O(1).
-  std::vector<float> px(size), py(size);
+  // Scratch without zero-filling: every entry is written before it is read.
+  const std::unique_ptr<float[]> px(new float[size]), py(new float[size]);
   for (std::size_t k = 0; k < size; ++k) {
     px[k] = reference.range[k] * reference_beams.cos[k];
     py[k] = reference.range[k] * reference_beams.sin[k];
   }
-  std::vector<double> prefix(5 * (size + 1));
+  const std::unique_ptr<double[]> prefix(new double[5 * (size + 1)]);
   double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0, syy = 0.0;
+  std::fill(prefix.get(), prefix.get() + 5, 0.0);
   for (std::size_t k = 0; k < size; ++k) {
     if (segment[k] != 0) {
       const float x = px[k], y = py[k];
@@ -50,7 +53,7 @@ void estimateSurfaceNormals(const PreprocessedScan& reference, const BeamTable& 
   // Segment bounds per beam, then for each beam the smallest half-width h whose window
   // [max(j - h, first), min(j + h, last)] spans `span` (or reaches the segment or kMaxNormalHalfWidth).
   // The half-width of a neighbour is a good start, so the search is amortised O(1) per beam.
-  std::vector<long> first(size), last(size);
+  const std::unique_ptr<long[]> first(new long[size]), last(new long[size]);
   for (long k = 0; k < n; ++k) first[k] = k > 0 && segment[k] == segment[k - 1] ? first[k - 1] : k;
   for (long k = n - 1; k >= 0; --k) last[k] = k + 1 < n && segment[k] == segment[k + 1] ? last[k + 1] : k;
   const float span2 = static_cast<float>(span * span);
