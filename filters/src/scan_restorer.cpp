@@ -53,8 +53,6 @@ const ScanPoints& ScanRestorer::restore(const PolarScan& scan) {
                          diagnostics_.targets);
   markTargets(n);
   restoreRuns();
-  for (RestorationRun& run : diagnostics_.runs)
-    if (run.outcome == RunOutcome::kRestored) finishRun(run);
   return output_;
 }
 
@@ -74,23 +72,50 @@ void ScanRestorer::markTargets(std::size_t beam_count) {
     run.first = i;
     while (i + 1 < beam_count && is_target_[i + 1]) ++i;
     run.last = i;
-    if (run.first == 0 || !isReturn(points_[run.first - 1]))
-      run.outcome = RunOutcome::kNoLeftNeighbour;
-    else if (run.last + 1 == beam_count || !isReturn(points_[run.last + 1]))
-      run.outcome = RunOutcome::kNoRightNeighbour;
+    run.outcome = anchorOutcome(run);
     diagnostics_.runs.push_back(run);
   }
 }
 
+RunOutcome ScanRestorer::anchorOutcome(const RestorationRun& run) const {
+  if (run.first == 0 || !isReturn(points_[run.first - 1])) return RunOutcome::kNoLeftNeighbour;
+  if (run.last + 1 == points_.size() || !isReturn(points_[run.last + 1])) return RunOutcome::kNoRightNeighbour;
+  return RunOutcome::kRestored;
+}
+
 void ScanRestorer::restoreRuns() {
+  split_runs_.clear();
+  for (RestorationRun& run : diagnostics_.runs) {
+    if (run.outcome == RunOutcome::kRestored) restoreAndFinish(run);
+    if (run.outcome != RunOutcome::kNotOccluding || !splitIntoTargets(run)) split_runs_.push_back(run);
+  }
+  diagnostics_.runs.swap(split_runs_);
+}
+
+bool ScanRestorer::splitIntoTargets(const RestorationRun& run) {
+  const auto inside = [&](const RestorationTarget& t) { return t.first >= run.first && t.last <= run.last; };
+  if (std::count_if(diagnostics_.targets.begin(), diagnostics_.targets.end(), inside) < 2) return false;
+  // Adjacent targets that fail the occlusion test together (a person beside a far wall piece that
+  // Eq. 13 also took) are tried one by one, each anchored on its measured neighbours.
+  for (const RestorationTarget& t : diagnostics_.targets) {
+    if (!inside(t)) continue;
+    RestorationRun sub;
+    sub.first = t.first;
+    sub.last = t.last;
+    sub.outcome = anchorOutcome(sub);
+    if (sub.outcome == RunOutcome::kRestored) restoreAndFinish(sub);
+    split_runs_.push_back(sub);
+  }
+  return true;
+}
+
+void ScanRestorer::restoreAndFinish(RestorationRun& run) {
   const RunContext context{points_, diagnostics_.curvature, diagnostics_.segmentation, is_target_,
                            parameters_.length_tolerance, parameters_.max_chain_closure};
-  for (RestorationRun& run : diagnostics_.runs) {
-    if (run.outcome != RunOutcome::kRestored) continue;
-    run.restoration =
-        restoreRun(context, run.first, run.last, parameters_.interpolation, scratch_, output_.data() + run.first);
-    for (std::size_t i = run.first; i <= run.last; ++i) diagnostics_.restored[i] = 1;
-  }
+  run.restoration =
+      restoreRun(context, run.first, run.last, parameters_.interpolation, scratch_, output_.data() + run.first);
+  for (std::size_t i = run.first; i <= run.last; ++i) diagnostics_.restored[i] = 1;
+  finishRun(run);
 }
 
 void ScanRestorer::finishRun(RestorationRun& run) {
@@ -118,6 +143,8 @@ void ScanRestorer::finishRun(RestorationRun& run) {
 
 void ScanRestorer::crossRestoredSurface(const RestorationRun& run) {
   polyline_.assign(output_.begin() + static_cast<long>(run.first) - 1, output_.begin() + static_cast<long>(run.last) + 2);
+  polyline_.front() = points_[run.first - 1];  // measured anchors (a split run's anchor may be restored)
+  polyline_.back() = points_[run.last + 1];
   // When the vertices turn counter-clockwise one after the other as seen from the sensor (the usual
   // case), each beam crosses one edge, found by walking along with the beams; otherwise all edges.
   const auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); };

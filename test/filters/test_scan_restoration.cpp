@@ -240,6 +240,35 @@ TEST(ScanRestorationStatic, RecessBehindTheWallIsNotOccludingAndStaysUnchanged) 
   }
 }
 
+TEST(ScanRestorationStatic, AdjacentTargetsFailingTogetherAreTriedOneByOne) {
+  // Wall at 3 m; beams 60..69 see a far wall at 7 m through a gap (a 10-point size target), beams
+  // 70..77 a leg at 1 m. Together their chord 59 -> 78 passes in front of the far wall: split, the far
+  // piece stays (its chord 59 -> 70 is in front of it too), the leg is restored behind itself.
+  PolarScan scan;
+  scan.geometry = ScanGeometry::centered(181, M_PI);
+  scan.ranges.assign(181, 3.0f);
+  for (std::size_t i = 60; i <= 69; ++i) scan.ranges[i] = 7.0f;
+  for (std::size_t i = 70; i <= 77; ++i) scan.ranges[i] = 1.0f;
+  ScanRestoration<pcl::PointXYZ> f;
+  const Cloud out = restore(f, scan);
+  const RestorationDiagnostics& d = f.getDiagnostics();
+  ASSERT_EQ(d.targets.size(), 2u);
+  ASSERT_EQ(d.runs.size(), 2u);
+  EXPECT_EQ(d.runs[0].first, 60u);
+  EXPECT_EQ(d.runs[0].outcome, RunOutcome::kNotOccluding);
+  EXPECT_EQ(d.runs[1].first, 70u);
+  EXPECT_EQ(d.runs[1].outcome, RunOutcome::kRestored);
+  const Cloud::Ptr in = cloudOf(scan);
+  for (std::size_t k = 60; k <= 69; ++k) {
+    EXPECT_FALSE(d.restored[k]) << k;
+    EXPECT_EQ(out[k].x, (*in)[k].x) << k;
+  }
+  for (std::size_t k = 70; k <= 77; ++k) {
+    EXPECT_TRUE(d.restored[k]) << k;
+    EXPECT_GT(std::hypot(out[k].x, out[k].y), 2.9) << k;
+  }
+}
+
 TEST(ScanRestorationEdges, NaNOnlyInputIsPassedThrough) {
   Cloud::Ptr in(new Cloud);
   in->resize(181);

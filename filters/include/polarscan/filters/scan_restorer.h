@@ -62,7 +62,16 @@ class ScanRestorer {
 
  private:
   void markTargets(std::size_t beam_count);
+  /** Restores every run with two anchors; a run of several targets that fails the occlusion test is
+    * replaced in the diagnostics by its targets, each restored (or rejected) on its own. */
   void restoreRuns();
+  /** kRestored when beams first-1 and last+1 are returns, else which neighbour is missing. */
+  RunOutcome anchorOutcome(const RestorationRun& run) const;
+  /** Interpolation (restoreRun) and finishRun. */
+  void restoreAndFinish(RestorationRun& run);
+  /** Appends the targets inside `run` to split_runs_, each restored on its own; false (nothing done)
+    * when `run` holds a single target. */
+  bool splitIntoTargets(const RestorationRun& run);
   /** The occlusion test of a restored run: when its surface passes in front of one of its measured
     * points, the Cartesian chord instead, and when that does too, the run is left unchanged
     * (kNotOccluding); otherwise the run is resampled onto its bearings. */
@@ -85,6 +94,7 @@ class ScanRestorer {
   ScanPoints polyline_;
   std::vector<std::uint8_t> is_target_;
   std::vector<double> scratch_;
+  std::vector<RestorationRun> split_runs_;  // the runs after splitting (swapped into diagnostics_)
   std::vector<double> crossings_;  // range of each run beam's crossing with the restored surface, NaN: none
 };
 
