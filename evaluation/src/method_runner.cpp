@@ -112,6 +112,7 @@ MethodRunner::MethodRunner(const Method& method, const MatcherConfig& config)
   impl_->method = method;
   impl_->config = config;
   impl_->matcher = makeMatcher(method, config);
+  impl_->restoration.setParameters(config.restoration);
   if (method.restore) impl_->restoration.setInterpolation(*method.restore);
 }
 

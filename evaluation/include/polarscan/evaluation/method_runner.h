@@ -8,6 +8,7 @@
 #include <pcl/point_types.h>
 
 #include <polarscan/evaluation/method.h>
+#include <polarscan/filters/scan_restorer.h>
 
 namespace polarscan {
 namespace evaluation {
@@ -70,11 +71,13 @@ struct Ndt2dConfig {
   double transformation_rotation_epsilon = 1e-3;
 };
 
-/** \brief Parameters of every matcher; PSM and the restoration filter use their own defaults, which
-  * follow each scan's geometry. */
+/** \brief Parameters of every matcher; PSM uses its own defaults, which follow each scan's geometry. */
 struct MatcherConfig {
   IcpConfig icp;
   Ndt2dConfig ndt2d;
+  /** \brief The restoration filter's parameters (defaults: the paper's, see filters/scan_restorer.h); the
+    * method's interpolation overrides `restoration.interpolation`. */
+  RestorationParameters restoration;
   /** \brief Fewer finite points than this in either (restored) scan fail before matching; default 3,
     * range >= 3. */
   std::size_t min_valid_points = 3;
