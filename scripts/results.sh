@@ -23,6 +23,9 @@ for seed in 1 2; do
   run "$bin" eval --pairs "$work/sim$seed" --methods "$all_methods" --per-pair "$work/sim$seed.tsv" \
     >"$out/simulated-181-seed$seed.txt"
 done
+# the same with c1 from Appendix A's consistent formula (2.510 deg: 0.0139) instead of the published 0.035
+run "$bin" eval --pairs "$work/sim1" --methods psm,psm+linear,psm+nearest,psm+polynomial,psm+cartesian,icp,icp+linear \
+  --c1 0.0139 >"$out/simulated-181-seed1-c1-appendix.txt"
 run "$bin" render --per-pair "$work/sim1.tsv" --out "$figs/simulated-181-errors.svg"
 # the first office pair (a door and walkers), drawn like Figures 13, 14 and 16
 pair=$(awk -F'\t' '$2 == "office" { print $1; exit }' "$work/sim1/truth.tsv")
@@ -61,7 +64,8 @@ fi
 # 4. Benchmarks (Google Benchmark; ratios against PCL ICP measured in the same run).
 if [ "${1:-}" != "--no-bench" ]; then
   for b in psm_bench restoration_bench matrix_bench; do
-    run "build/bench/$b" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true >"$out/$b.txt"
+    run "build/bench/$b" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true --benchmark_color=false |
+      sed 's/\x1b\[[0-9;]*m//g' >"$out/$b.txt"  # some of the benches print colour codes regardless
   done
 fi
 echo "results: written to $out/ and $figs/" >&2
