@@ -10,6 +10,7 @@
 #include <pcl/registration/ndt_2d.h>
 #include <pcl/registration/transformation_estimation_2D.h>
 
+#include <polarscan/common/planar_pose.h>
 #include <polarscan/filters/scan_restoration.h>
 #include <polarscan/registration/polar_scan_matching.h>
 
@@ -150,7 +151,7 @@ MatchOutcome MethodRunner::match(const ScanCloud& reference, const ScanCloud& cu
     matcher.setInputTarget(impl_->matcherInput(restored_reference));
     matcher.setInputSource(impl_->matcherInput(restored_current));
     ScanCloud aligned;
-    matcher.align(aligned, poseToMatrix(guess));
+    matcher.align(aligned, planarTransform(guess));
     outcome.match_us = microsecondsSince(match_start);
     outcome.iterations = IterationCounter::of(matcher);
 
@@ -159,7 +160,7 @@ MatchOutcome MethodRunner::match(const ScanCloud& reference, const ScanCloud& cu
       outcome.reason = "the matcher returned a non-finite transform";
       return outcome;
     }
-    outcome.pose = matrixToPose(transform);
+    outcome.pose = planarPose(transform);
     outcome.converged = matcher.hasConverged();
     if (!outcome.converged && impl_->method.matcher == MatcherKind::kPsm)
       outcome.reason = static_cast<const PolarScanMatching<Point, Point>&>(matcher).getFailureMessage();
@@ -170,22 +171,6 @@ MatchOutcome MethodRunner::match(const ScanCloud& reference, const ScanCloud& cu
     outcome.reason = e.what();
   }
   return outcome;
-}
-
-Eigen::Matrix4f poseToMatrix(const Eigen::Vector3d& pose) {
-  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
-  const float c = static_cast<float>(std::cos(pose.z())), s = static_cast<float>(std::sin(pose.z()));
-  m(0, 0) = c;
-  m(0, 1) = -s;
-  m(1, 0) = s;
-  m(1, 1) = c;
-  m(0, 3) = static_cast<float>(pose.x());
-  m(1, 3) = static_cast<float>(pose.y());
-  return m;
-}
-
-Eigen::Vector3d matrixToPose(const Eigen::Matrix4f& transform) {
-  return {transform(0, 3), transform(1, 3), std::atan2(transform(1, 0), transform(0, 0))};
 }
 
 }  // namespace evaluation

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <polarscan/common/planar_pose.h>
 #include <polarscan/common/scan_cloud.h>
 #include <polarscan/evaluation/method_runner.h>
 #include <polarscan/evaluation/metrics.h>
@@ -105,7 +106,7 @@ TEST(MethodRunner, NonFiniteGuessFailsWithoutNaNPose) {
 
 TEST(PoseMatrix, RoundTrip) {
   const Eigen::Vector3d pose(0.3, -1.2, 2.5);
-  EXPECT_TRUE(matrixToPose(poseToMatrix(pose)).isApprox(pose, 1e-6));
+  EXPECT_TRUE(planarPose(planarTransform(pose)).isApprox(pose, 1e-6));
 }
 
 }  // namespace

@@ -113,10 +113,6 @@ class MethodRunner {
   std::unique_ptr<Impl> impl_;
 };
 
-/** \brief The 4x4 transform of a planar pose (x, y, theta). */
-Eigen::Matrix4f poseToMatrix(const Eigen::Vector3d& pose);
-/** \brief The planar pose (x, y, theta in (-pi, pi]) of a transform; z, roll and pitch are ignored. */
-Eigen::Vector3d matrixToPose(const Eigen::Matrix4f& transform);
 
 }  // namespace evaluation
 }  // namespace polarscan

@@ -5,32 +5,11 @@
 
 #include <pcl/common/transforms.h>
 
+#include <polarscan/common/planar_pose.h>
 #include <polarscan/registration/finite_point_search.h>
 #include <polarscan/registration/polar_scan_matching.h>
 
 namespace polarscan {
-
-namespace detail {
-
-/** \brief (x, y, theta) of a transformation: translation x, y and the heading of its x axis. */
-inline Eigen::Vector3d planarPose(const Eigen::Matrix4f& m) {
-  return Eigen::Vector3d(m(0, 3), m(1, 3), std::atan2(static_cast<double>(m(1, 0)), static_cast<double>(m(0, 0))));
-}
-
-/** \brief The transformation of (x, y, theta): rotation about z, translation (x, y, 0). */
-inline Eigen::Matrix4f planarTransform(const Eigen::Vector3d& pose) {
-  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
-  const float c = static_cast<float>(std::cos(pose.z())), s = static_cast<float>(std::sin(pose.z()));
-  m(0, 0) = c;
-  m(0, 1) = -s;
-  m(1, 0) = s;
-  m(1, 1) = c;
-  m(0, 3) = static_cast<float>(pose.x());
-  m(1, 3) = static_cast<float>(pose.y());
-  return m;
-}
-
-}  // namespace detail
 
 template <typename PointSource, typename PointTarget>
 PolarScanMatching<PointSource, PointTarget>::PolarScanMatching() {
@@ -92,7 +71,7 @@ void PolarScanMatching<PointSource, PointTarget>::prepareScans() {
 template <typename PointSource, typename PointTarget>
 void PolarScanMatching<PointSource, PointTarget>::computeTransformation(PointCloudSource& output,
                                                                         const Matrix4& guess) {
-  const Eigen::Vector3d start = detail::planarPose(guess);
+  const Eigen::Vector3d start = planarPose(guess);
   result_ = PsmResult();
   result_.pose = start.allFinite() ? start : Eigen::Vector3d::Zero();
   try {
@@ -106,7 +85,7 @@ void PolarScanMatching<PointSource, PointTarget>::computeTransformation(PointClo
   PolarScanMatcher::IterationCallback callback;
   if (update_visualizer_) {
     callback = [this](const Eigen::Vector3d& pose) {
-      pcl::transformPointCloud(*input_, visualized_, detail::planarTransform(pose));
+      pcl::transformPointCloud(*input_, visualized_, planarTransform(pose));
       const pcl::Indices none;
       update_visualizer_(visualized_, none, *target_, none);
     };
@@ -117,7 +96,7 @@ void PolarScanMatching<PointSource, PointTarget>::computeTransformation(PointClo
 
 template <typename PointSource, typename PointTarget>
 void PolarScanMatching<PointSource, PointTarget>::publish(PointCloudSource& output) {
-  final_transformation_ = detail::planarTransform(result_.pose);
+  final_transformation_ = planarTransform(result_.pose);
   transformation_ = final_transformation_;
   converged_ = result_.converged;
   nr_iterations_ = result_.iterations;
