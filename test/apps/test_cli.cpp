@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+// property_tree pulls in boost/bind.hpp, whose deprecated global placeholders warn unless this is set.
+#define BOOST_BIND_GLOBAL_PLACEHOLDERS
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
 #include <gtest/gtest.h>
