@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -422,6 +423,49 @@ TEST_F(CliTest, ConvertBagWritesOnePcdPerLaserScan) {
   const CliResult wrong = run("convert --bag " + bag.string() + " --topic /nothing --out " + path("out2"));
   EXPECT_EQ(wrong.status, 2);
   EXPECT_NE(wrong.err.find("/nothing"), std::string::npos) << wrong.err;
+}
+
+// --- eval and render ------------------------------------------------------------------------------
+
+TEST_F(CliTest, EvalPerPairErrorsAndSuccessRatesFollowTheTruth) {
+  const auto truth = simulate("ev", "--pairs 4 --seed 3");
+  ASSERT_EQ(truth.size(), 5u);
+  const CliResult r = run("eval --pairs " + path("ev") + " --methods psm,icp --json --per-pair " + path("ev.tsv"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto json = parseJson(r.out);
+  EXPECT_EQ(json.get<int>("pairs"), 4);
+
+  const auto rows = readTsv(dir_ / "ev.tsv");
+  ASSERT_EQ(rows.size(), 1u + 2u * 4u);  // header, then every pair for both methods
+  std::map<std::string, std::pair<int, int>> ok_of_method;  // successes at 5 cm / 1 deg, pairs
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto& row = rows[i];  // id method x y theta converged match_us restore_us err_t err_theta
+    const auto t = std::find_if(truth.begin() + 1, truth.end(), [&](const auto& tr) { return tr[0] == row[0]; });
+    ASSERT_NE(t, truth.end()) << row[0];
+    const double err_t = std::hypot(std::stod(row[2]) - std::stod((*t)[2]), std::stod(row[3]) - std::stod((*t)[3]));
+    double err_r = std::fabs(std::remainder(std::stod(row[4]) - std::stod((*t)[4]), 2 * M_PI));
+    EXPECT_NEAR(std::stod(row[8]), err_t, 1e-6) << row[0] << " " << row[1];
+    EXPECT_NEAR(std::stod(row[9]), err_r, 1e-6) << row[0] << " " << row[1];
+    auto& counts = ok_of_method[row[1]];
+    counts.first += row[5] == "1" && err_t <= 0.05 && err_r <= M_PI / 180;
+    counts.second += 1;
+  }
+  std::size_t checked = 0;
+  for (const auto& summary : json.get_child("summaries")) {
+    if (!summary.second.get<std::string>("family").empty()) continue;
+    const auto counts = ok_of_method.at(summary.second.get<std::string>("method"));
+    EXPECT_DOUBLE_EQ(summary.second.get<double>("success_rate.5cm/1deg"),
+                     static_cast<double>(counts.first) / counts.second)
+        << summary.second.get<std::string>("method");
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2u);
+
+  const CliResult fig = run("render --per-pair " + path("ev.tsv") + " --out " + path("errors.svg"));
+  ASSERT_EQ(fig.status, 0) << fig.err;
+  const std::string svg = readFile(dir_ / "errors.svg");
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  for (const char* method : {"psm", "icp"}) EXPECT_NE(svg.find(method), std::string::npos) << method;
 }
 
 // --- scripts/main-job.sh ----------------------------------------------------------------------------
