@@ -27,12 +27,6 @@ double sampleStd(const std::vector<double>& values) {
 
 }  // namespace
 
-double wrapAngle(double angle) {
-  double wrapped = std::remainder(angle, 2.0 * M_PI);  // in [-pi, pi]
-  if (wrapped <= -M_PI) wrapped += 2.0 * M_PI;
-  return wrapped;
-}
-
 PoseError poseError(const Eigen::Vector3d& estimate, const Eigen::Vector3d& truth) {
   return {(estimate.head<2>() - truth.head<2>()).norm(), std::abs(wrapAngle(estimate.z() - truth.z()))};
 }

@@ -5,15 +5,6 @@
 
 namespace polarscan {
 
-double wrapAngle(double angle) {
-  if (angle > -M_PI && angle <= M_PI) return angle;
-  if (angle > M_PI && angle <= 3.0 * M_PI) return angle - 2.0 * M_PI;  // a difference of two wrapped angles
-  if (angle > -3.0 * M_PI && angle <= -M_PI) return angle + 2.0 * M_PI;
-  double a = std::remainder(angle, 2.0 * M_PI);  // [-pi, pi]
-  if (a <= -M_PI) a += 2.0 * M_PI;
-  return a;
-}
-
 double directionAngle(const Eigen::Vector2d& v) {
   const double ax = std::abs(v.x());
   const double ay = std::abs(v.y());

@@ -4,14 +4,14 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <polarscan/common/angle.h>
+
 namespace polarscan {
 
 namespace {
 
 /** Parabolic refinement needs a curvature above this [m] (the reference's 0.01 cm). */
 constexpr double kMinOrientationCurvature = 1e-4;
-
-double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 /** Copies `range` into the masked form, usable(j) deciding the mask. */
 template <typename Usable>

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include <polarscan/common/angle.h>
 #include <polarscan/simulation/portable_random.h>
 
 #include "indoor_layout.h"
@@ -27,8 +28,6 @@ constexpr int kMinBeamsOnWalker = 2;    // beams that must hit every walker in b
 constexpr int kMinBeamsOnDoor = 5;      // beams a moving door must change in both scans
 constexpr int kPlacementTries = 300;
 constexpr int kSceneTries = 100;
-
-double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 double segmentDistance(const WallSegment& w, const Eigen::Vector2d& p) {
   const Eigen::Vector2d e = w.b - w.a;

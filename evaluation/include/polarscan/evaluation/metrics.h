@@ -5,13 +5,11 @@
 
 #include <Eigen/Core>
 
+#include <polarscan/common/angle.h>
 #include <polarscan/evaluation/method_runner.h>
 
 namespace polarscan {
 namespace evaluation {
-
-/** \brief Wraps an angle to (-pi, pi] [rad]. */
-double wrapAngle(double angle);
 
 /** \brief How far an estimated relative pose is from the true one. */
 struct PoseError {

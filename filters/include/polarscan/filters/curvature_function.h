@@ -2,12 +2,10 @@
 
 #include <vector>
 
+#include <polarscan/common/angle.h>
 #include <polarscan/filters/segmentation.h>
 
 namespace polarscan {
-
-/** \brief Wraps an angle into (-pi, pi] [rad]. */
-double wrapAngle(double angle);
 
 /** \brief The direction of v, atan2(v.y, v.x), in (-pi, pi] [rad]; within 1e-15 rad of std::atan2 and
   * a few times faster (it runs once per beam in Eq. 11). Zero and non-finite vectors go to std::atan2. */
