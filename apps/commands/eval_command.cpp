@@ -17,6 +17,7 @@
 #include <polarscan/evaluation/metrics.h>
 
 #include "cli_options.h"
+#include "matcher_options.h"
 #include "command_registry.h"
 #include "json_writer.h"
 
@@ -187,8 +188,9 @@ int runEval(const std::vector<std::string>& args) {
   CommandLine cl("eval",
                  "(--pairs DIR | --log LOG --relations REL [--max-gap S] | --keyframes LOG | --bag BAG --topic T "
                  "--stationary) [--methods a,b,c] [--json] [--per-pair FILE]",
-                 "Runs scan matching methods (MATCHER[+INTERPOLATION]: matcher psm, icp, icp2d, ndt2d; interpolation\n"
-                 "linear, nearest, polynomial, cartesian) on a data set and prints per method the success rates at\n"
+                 "Runs scan matching methods (MATCHER[+INTERPOLATION][+moved]: matcher psm, icp, icp2d, ndt2d;\n"
+                 "interpolation linear, nearest, polynomial, cartesian; +moved: targets detected across the two\n"
+                 "scans after a first match, removed or restored with the interpolation) on a data set and prints per method the success rates at\n"
                  "5 cm / 1 deg and 10 cm / 2 deg, median, mean and std of the translation and rotation errors, and\n"
                  "the median match and restoration (both scans) times. A failed match counts as failed and its\n"
                  "error is that of its guess (Kuemmerle et al. 2009). Data sets:\n"
@@ -217,6 +219,7 @@ int runEval(const std::vector<std::string>& args) {
       ("json", po::bool_switch(), "print one JSON object instead of the table")
       ("per-pair", po::value<std::string>(),
        "write a TSV: id method x y theta converged match_us restore_us err_t err_theta [m, rad, us]");
+  addMatcherOptions(cl);
   if (!cl.parse(args)) return kExitOk;
 
   std::vector<evaluation::Method> methods;
@@ -233,6 +236,7 @@ int runEval(const std::vector<std::string>& args) {
   ProgressBar bar;
   evaluation::EvaluationOptions options;
   options.include_guess_row = set.guess_row;
+  applyMatcherOptions(cl, options.matcher);
   auto& targets = options.matcher.restoration.targets;
   if (cl.has("c1")) targets.c1 = cl.get<double>("c1");
   if (cl.has("c2")) targets.c2 = cl.get<double>("c2");

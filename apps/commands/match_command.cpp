@@ -9,6 +9,7 @@
 #include "cli_options.h"
 #include "command_registry.h"
 #include "json_writer.h"
+#include "matcher_options.h"
 #include "scan_files.h"
 
 namespace po = boost::program_options;
@@ -17,18 +18,27 @@ namespace polarscan {
 namespace apps {
 namespace {
 
-/** \brief --method and --restore combined into one evaluation::Method. \throws UsageError. */
+/** \brief --method, --restore and --targets combined into one evaluation::Method. \throws UsageError. */
 evaluation::Method matchMethod(const CommandLine& cl) {
   evaluation::Method method;
   try {
     method = evaluation::parseMethod(cl.get<std::string>("method"));
+    if (cl.has("targets")) {
+      const std::string targets = cl.get<std::string>("targets");
+      requireChoice(targets, {"paper", "moved"}, "--targets");
+      const evaluation::TargetSource source =
+          targets == "moved" ? evaluation::TargetSource::kMoved : evaluation::TargetSource::kPaper;
+      if (method.targets == evaluation::TargetSource::kMoved && source != method.targets)
+        throw UsageError("--targets paper contradicts --method " + cl.get<std::string>("method"));
+      method.targets = source;
+    }
     if (cl.has("restore")) {
       const evaluation::Method restored =
           evaluation::parseMethod(evaluation::toString(method.matcher) + "+" + cl.get<std::string>("restore"));
       if (method.restore && method.restore != restored.restore)
         throw UsageError("--restore " + cl.get<std::string>("restore") + " contradicts --method " +
                          cl.get<std::string>("method"));
-      method = restored;
+      method.restore = restored.restore;
     }
   } catch (const evaluation::MethodError& e) {
     throw UsageError(std::string("--method/--restore: ") + e.what());
@@ -38,9 +48,12 @@ evaluation::Method matchMethod(const CommandLine& cl) {
 
 /** \brief The interpolation of a method with restoration ("linear" of "psm+linear"), else "". */
 std::string interpolationName(const evaluation::Method& method) {
-  const std::string name = evaluation::toString(method);
-  const auto plus = name.find('+');
-  return plus == std::string::npos ? "" : name.substr(plus + 1);
+  return method.restore ? polarscan::toString(*method.restore) : "";
+}
+
+/** \brief "paper" or "moved". */
+const char* targetsName(const evaluation::Method& method) {
+  return method.targets == evaluation::TargetSource::kMoved ? "moved" : "paper";
 }
 
 void printText(const evaluation::Method& method, const evaluation::MatchOutcome& r) {
@@ -53,6 +66,8 @@ void printText(const evaluation::Method& method, const evaluation::MatchOutcome&
   if (!r.converged) std::printf("reason      %s\n", r.reason.c_str());
   std::printf("iterations  %d\nmatch_us    %.1f\n", r.iterations, r.match_us);
   if (method.restore) std::printf("restore     %s\nrestore_us  %.1f\n", interpolationName(method).c_str(), r.restore_us);
+  if (method.restore || method.targets == evaluation::TargetSource::kMoved)
+    std::printf("targets     %s\n", targetsName(method));
 }
 
 std::string jsonOutcome(const evaluation::Method& method, const evaluation::MatchOutcome& r) {
@@ -66,11 +81,14 @@ std::string jsonOutcome(const evaluation::Method& method, const evaluation::Matc
       .addNumber("match_us", r.match_us);
   if (!r.converged) json.addString("reason", r.reason);
   if (method.restore) json.addString("restore", interpolationName(method)).addNumber("restore_us", r.restore_us);
+  if (method.restore || method.targets == evaluation::TargetSource::kMoved) json.addString("targets", targetsName(method));
   return json.str();
 }
 
 int runMatch(const std::vector<std::string>& args) {
-  CommandLine cl("match", "REF CUR [--method psm|icp|icp2d|ndt2d] [--guess x,y,theta] [--restore INTERP] [--json]",
+  CommandLine cl("match",
+                 "REF CUR [--method psm|icp|icp2d|ndt2d] [--guess x,y,theta] [--restore INTERP] [--targets paper|moved] "
+                 "[--max-range M] [--sensor S] [--json]",
                  "Matches scan CUR against scan REF and prints the pose of CUR's sensor in REF's frame (x, y in\n"
                  "metres, theta in radians), whether the match converged, the iterations and the match time.\n"
                  "Exit status: 0 converged, 1 not converged, 2 bad input or usage.");
@@ -79,12 +97,16 @@ int runMatch(const std::vector<std::string>& args) {
   cl.options()
       ("method", po::value<std::string>()->default_value("psm"),
        "psm (Polar Scan Matching), icp (PCL ICP), icp2d (ICP with TransformationEstimation2D), "
-       "ndt2d (PCL NDT 2D); MATCHER+INTERP (e.g. psm+linear) is accepted as well")
+       "ndt2d (PCL NDT 2D); MATCHER[+INTERP][+moved] (e.g. psm+linear, psm+moved) is accepted as well")
       ("guess", po::value<std::string>()->default_value("0,0,0"), "initial pose x,y,theta [m,m,rad]")
       ("restore", po::value<std::string>(),
        "run scan restoration (Lee et al. 2013) on both scans first: linear|nearest|polynomial|cartesian")
+      ("targets", po::value<std::string>(),
+       "restoration targets: paper (Eqs. 13-14, each scan on its own; the default with --restore) or moved "
+       "(returns the other scan saw through after a first match; removed, or restored with --restore)")
       ("json", po::bool_switch(), "print one JSON object: method x y theta converged iterations match_us "
-                                  "(+ reason on failure, + restore restore_us with --restore)");
+                                  "(+ reason on failure, + restore restore_us with --restore, + targets)");
+  addMatcherOptions(cl);
   if (!cl.parse(args)) return kExitOk;
 
   const evaluation::Method method = matchMethod(cl);
@@ -92,7 +114,9 @@ int runMatch(const std::vector<std::string>& args) {
   const ScanFile ref = loadScanFile(cl.get<std::string>("REF"), "REF");
   const ScanFile cur = loadScanFile(cl.get<std::string>("CUR"), "CUR");
 
-  evaluation::MethodRunner runner(method);
+  evaluation::MatcherConfig config;
+  applyMatcherOptions(cl, config);
+  evaluation::MethodRunner runner(method, config);
   const evaluation::MatchOutcome outcome = runner.match(ref.cloud, cur.cloud, Eigen::Vector3d(guess[0], guess[1], guess[2]));
   if (cl.get<bool>("json"))
     std::cout << jsonOutcome(method, outcome) << std::endl;

@@ -33,7 +33,11 @@ Interpolation parseInterpolationName(const std::string& name, const std::string&
 
 }  // namespace
 
-bool operator==(const Method& a, const Method& b) { return a.matcher == b.matcher && a.restore == b.restore; }
+constexpr const char* kMovedSuffix = "+moved";
+
+bool operator==(const Method& a, const Method& b) {
+  return a.matcher == b.matcher && a.restore == b.restore && a.targets == b.targets;
+}
 
 std::string toString(MatcherKind matcher) {
   for (const auto& entry : kMatcherNames)
@@ -44,6 +48,7 @@ std::string toString(MatcherKind matcher) {
 std::string toString(const Method& method) {
   std::string out = toString(method.matcher);
   if (method.restore) out += std::string("+") + polarscan::toString(*method.restore);
+  if (method.targets == TargetSource::kMoved) out += kMovedSuffix;
   return out;
 }
 
@@ -54,6 +59,13 @@ MatcherKind parseMatcherKind(const std::string& name) {
 }
 
 Method parseMethod(const std::string& text) {
+  const std::string suffix = kMovedSuffix;
+  if (text.size() > suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    Method method = parseMethod(text.substr(0, text.size() - suffix.size()));
+    if (method.targets == TargetSource::kMoved) throw MethodError("method '" + text + "': '+moved' appears twice");
+    method.targets = TargetSource::kMoved;
+    return method;
+  }
   const auto plus = text.find('+');
   const std::string matcher = text.substr(0, plus);
   if (matcher.empty()) throw MethodError("method '" + text + "': missing matcher before '+' (valid: " +

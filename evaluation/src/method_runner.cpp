@@ -13,6 +13,7 @@
 #include <polarscan/common/planar_pose.h>
 #include <polarscan/filters/scan_restoration.h>
 #include <polarscan/registration/polar_scan_matching.h>
+#include <polarscan/robust/robust_scan_matching.h>
 
 namespace polarscan {
 namespace evaluation {
@@ -66,15 +67,34 @@ Registration::Ptr makeNdt2d(const Ndt2dConfig& config) {
   return ndt;
 }
 
-Registration::Ptr makeMatcher(const Method& method, const MatcherConfig& config) {
+Registration::Ptr makeBaseMatcher(const Method& method, const MatcherConfig& config) {
   switch (method.matcher) {
-    case MatcherKind::kPsm:
-      return std::make_shared<PolarScanMatching<Point, Point>>();
+    case MatcherKind::kPsm: {
+      auto psm = std::make_shared<PolarScanMatching<Point, Point>>();
+      psm->setConfig(config.psm);
+      if (config.psm_sensor) psm->setSensorPreset(*config.psm_sensor);
+      return psm;
+    }
     case MatcherKind::kIcp: return makeIcp(config.icp, false);
     case MatcherKind::kIcp2d: return makeIcp(config.icp, true);
     case MatcherKind::kNdt2d: return makeNdt2d(config.ndt2d);
   }
   throw MethodError("unknown matcher");
+}
+
+/** The method's matcher; with moved targets inside RobustScanMatching (remove, or restore with the
+  * method's interpolation). */
+Registration::Ptr makeMatcher(const Method& method, const MatcherConfig& config) {
+  Registration::Ptr matcher = makeBaseMatcher(method, config);
+  if (method.targets != TargetSource::kMoved) return matcher;
+  auto robust = std::make_shared<RobustScanMatching<Point, Point>>();
+  RobustMatchingConfig robust_config = config.robust;
+  robust_config.restoration = config.restoration;
+  robust_config.handling = method.restore ? MovedTargetHandling::kRestore : MovedTargetHandling::kRemove;
+  if (method.restore) robust_config.restoration.interpolation = *method.restore;
+  robust->setConfig(robust_config);
+  robust->setMatcher(matcher);
+  return robust;
 }
 
 }  // namespace
@@ -85,9 +105,12 @@ struct MethodRunner::Impl {
   Registration::Ptr matcher;
   ScanRestoration<Point> restoration;
 
+  /** Whether both scans are restored on their own before matching (paper targets). */
+  bool restoresEachScan() const { return method.restore && method.targets == TargetSource::kPaper; }
+
   /** Restores `in` into `out` (a copy when the method has no restoration). */
   void restore(const ScanCloud& in, ScanCloud& out) {
-    if (method.restore) {
+    if (restoresEachScan()) {
       restoration.setInputCloud(std::make_shared<ScanCloud>(in));
       restoration.filter(out);
       return;
@@ -98,7 +121,7 @@ struct MethodRunner::Impl {
   /** The cloud the matcher sees: PSM takes the beam layout with NaN, ICP and NDT the finite points. */
   ScanCloud::Ptr matcherInput(const ScanCloud& scan) const {
     auto cloud = std::make_shared<ScanCloud>();
-    if (method.matcher == MatcherKind::kPsm) {
+    if (method.matcher == MatcherKind::kPsm || method.targets == TargetSource::kMoved) {  // the beam layout
       *cloud = scan;
     } else {
       pcl::Indices kept;
@@ -138,7 +161,7 @@ MatchOutcome MethodRunner::match(const ScanCloud& reference, const ScanCloud& cu
     const auto restore_start = Clock::now();
     impl_->restore(reference, restored_reference);
     impl_->restore(current, restored_current);
-    if (impl_->method.restore) outcome.restore_us = microsecondsSince(restore_start);
+    if (impl_->restoresEachScan()) outcome.restore_us = microsecondsSince(restore_start);
 
     const std::size_t min_points = impl_->config.min_valid_points;
     if (finiteCount(restored_reference) < min_points || finiteCount(restored_current) < min_points) {
@@ -162,8 +185,12 @@ MatchOutcome MethodRunner::match(const ScanCloud& reference, const ScanCloud& cu
     }
     outcome.pose = planarPose(transform);
     outcome.converged = matcher.hasConverged();
-    if (!outcome.converged && impl_->method.matcher == MatcherKind::kPsm)
-      outcome.reason = static_cast<const PolarScanMatching<Point, Point>&>(matcher).getFailureMessage();
+    if (!outcome.converged) {
+      if (const auto* robust = dynamic_cast<const RobustScanMatching<Point, Point>*>(&matcher))
+        outcome.reason = robust->getFailureMessage();
+      else if (const auto* psm = dynamic_cast<const PolarScanMatching<Point, Point>*>(&matcher))
+        outcome.reason = psm->getFailureMessage();
+    }
     if (!outcome.converged && outcome.reason.empty()) outcome.reason = matcher.getClassName() + " did not converge";
   } catch (const std::exception& e) {
     outcome.converged = false;

@@ -5,7 +5,12 @@
 namespace polarscan {
 
 const char* toString(TargetReason reason) {
-  return reason == TargetReason::kSegmentSize ? "size" : "gradient";
+  switch (reason) {
+    case TargetReason::kSegmentSize: return "size";
+    case TargetReason::kCurvatureGradient: return "gradient";
+    case TargetReason::kMoved: return "moved";
+  }
+  return "?";
 }
 
 void TargetParameters::validate() const {

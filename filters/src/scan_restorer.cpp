@@ -29,6 +29,28 @@ void RestorationParameters::validate(double angle_increment) const {
 ScanRestorer::ScanRestorer(const RestorationParameters& parameters) : parameters_(parameters) {}
 
 const ScanPoints& ScanRestorer::restore(const PolarScan& scan) {
+  if (!prepare(scan)) return output_;
+  findRestorationTargets(diagnostics_.segmentation, diagnostics_.curvature, scan.geometry.beam_count,
+                         parameters_.targets, diagnostics_.targets);
+  restoreTargets(scan.geometry.beam_count);
+  return output_;
+}
+
+const ScanPoints& ScanRestorer::restore(const PolarScan& scan, const std::vector<RestorationTarget>& targets) {
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    const RestorationTarget& t = targets[k];
+    if (t.first > t.last || t.last >= scan.ranges.size() || (k > 0 && t.first <= targets[k - 1].last))
+      throw std::invalid_argument("restoration target " + std::to_string(k) + " (beams " + std::to_string(t.first) +
+                                  "-" + std::to_string(t.last) + ") is off the " + std::to_string(scan.ranges.size()) +
+                                  "-beam scan or not after the previous target");
+  }
+  if (!prepare(scan)) return output_;
+  diagnostics_.targets = targets;
+  restoreTargets(scan.geometry.beam_count);
+  return output_;
+}
+
+bool ScanRestorer::prepare(const PolarScan& scan) {
   scan.geometry.validate();
   if (scan.ranges.size() != scan.geometry.beam_count)
     throw ScanModelError("PolarScan has " + std::to_string(scan.ranges.size()) + " ranges for " +
@@ -45,15 +67,16 @@ const ScanPoints& ScanRestorer::restore(const PolarScan& scan) {
   diagnostics_.restored.assign(n, 0);
   if (scan.validCount() < 3) {
     diagnostics_.note = "fewer than 3 returns: passed through unchanged";
-    return output_;
+    return false;
   }
   segmentScan(scan, points_, parameters_.segmentation, diagnostics_.segmentation);
   computeCurvatureFunction(points_, diagnostics_.segmentation, parameters_.length_tolerance, diagnostics_.curvature);
-  findRestorationTargets(diagnostics_.segmentation, diagnostics_.curvature, n, parameters_.targets,
-                         diagnostics_.targets);
-  markTargets(n);
+  return true;
+}
+
+void ScanRestorer::restoreTargets(std::size_t beam_count) {
+  markTargets(beam_count);
   restoreRuns();
-  return output_;
 }
 
 void ScanRestorer::passThrough(const std::string& note) {

@@ -70,6 +70,17 @@ ResidualSelection PolarScanMatcher::selection() const {
   return s;
 }
 
+ResidualSelection PolarScanMatcher::robustSelection(const ResidualSelection& select) {
+  const PsmMatchingConfig& m = config_.matching;
+  if (m.robust_scale_factor <= 0.0) return select;
+  const double scale = robustResidualScale(translation_rows_, resampled_, select, residual_scratch_);
+  if (!std::isfinite(scale)) return select;
+  const double s = std::max(m.robust_scale_floor, m.robust_scale_factor * scale);
+  ResidualSelection robust = select;
+  robust.weighting_factor = std::min(select.weighting_factor, s * s);
+  return robust;
+}
+
 void PolarScanMatcher::projectAndResample(const Eigen::Vector3d& pose) {
   if (resampled_valid_ && pose == resampled_pose_) return;  // e.g. after an orientation step of 0 beams
   resampled_pose_ = pose;
@@ -109,6 +120,7 @@ PsmResult PolarScanMatcher::match(const PolarScan& current, const Eigen::Vector3
 
   const double increment = reference_.geometry.angle_increment;
   const ResidualSelection select = selection();
+  ResidualSelection step_select = select;  // with the weights of the last translation step
   OrientationSearchOptions orientation_options;
   orientation_options.min_common = min_valid;
   orientation_options.refinement = m.translation_jacobian == PsmTranslationJacobian::kSurfaceNormal
@@ -126,7 +138,10 @@ PsmResult PolarScanMatcher::match(const PolarScan& current, const Eigen::Vector3
   result.message.clear();
   for (int iter = 0; iter < m.max_iterations && result.failure == PsmFailure::kNone; ++iter) {
     projectAndResample(pose);
-    if (iter % 2 == 0) {
+    // With kSurfaceNormal rows the translation step carries the rotation, so the whole-beam search may
+    // run only once (first); the reference alternates throughout.
+    const bool alternate = m.repeat_orientation_search || m.translation_jacobian != PsmTranslationJacobian::kSurfaceNormal;
+    if (iter % 2 == 0 && (alternate || first_orientation)) {
       fillMasked(resampled_.range, [this](std::size_t j) { return resampled_.flags[j] == 0; }, current_masked_);
       OrientationSearchOptions search = orientation_options;
       search.window = first_orientation ? m.orientation_window : m.orientation_refine_window;
@@ -147,8 +162,9 @@ PsmResult PolarScanMatcher::match(const PolarScan& current, const Eigen::Vector3
       pose.z() += rotation;
       last_rotation = std::abs(rotation);
     } else {
+      step_select = robustSelection(select);
       const TranslationStep step =
-          estimateTranslation(translation_rows_, resampled_, select,
+          estimateTranslation(translation_rows_, resampled_, step_select,
                               m.translation_jacobian == PsmTranslationJacobian::kSurfaceNormal, pose.head<2>());
       std::ostringstream os;
       if (step.common < min_valid) {
@@ -191,7 +207,7 @@ PsmResult PolarScanMatcher::match(const PolarScan& current, const Eigen::Vector3
   result.pose = pose;
   projectAndResample(pose);
   const MatchQuality quality =
-      evaluateMatch(translation_rows_, resampled_, pose, select, m.residual_sigma_floor);
+      evaluateMatch(translation_rows_, resampled_, pose, step_select, m.residual_sigma_floor);
   result.mean_residual = quality.mean_residual;
   result.used_bearings = quality.used;
   result.covariance = quality.covariance;

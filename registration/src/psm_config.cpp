@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -46,7 +47,9 @@ SensorDefaults sensorDefaults(SensorModel model) {
 }
 
 PsmConfig withDefaults(PsmConfig c, const SensorDefaults& d) {
-  if (c.preprocessing.range_max <= 0.0) c.preprocessing.range_max = d.range_max;
+  if (c.preprocessing.range_max <= 0.0)
+    c.preprocessing.range_max =
+        c.preprocessing.reference_range_cap ? d.range_max : std::numeric_limits<double>::infinity();
   if (c.matching.min_valid_points == 0) c.matching.min_valid_points = d.min_valid_points;
   if (c.matching.orientation_window <= 0) c.matching.orientation_window = d.orientation_window;
   if (c.matching.orientation_refine_window <= 0)
@@ -62,7 +65,11 @@ void require(bool ok, const char* field, const char* range, double value) {
 
 }  // namespace
 
-PsmConfig psmPreset(SensorModel model) { return withDefaults(PsmConfig(), sensorDefaults(model)); }
+PsmConfig psmPreset(SensorModel model, bool reference_range_cap) {
+  PsmConfig config;
+  config.preprocessing.reference_range_cap = reference_range_cap;
+  return withDefaults(config, sensorDefaults(model));
+}
 
 std::optional<SensorModel> presetModelForGeometry(const ScanGeometry& geometry) {
   for (SensorModel m : {SensorModel::kSickLms200_181, SensorModel::kSickLms200_361, SensorModel::kHokuyoUrg04lx,
@@ -89,6 +96,10 @@ void validatePsmConfig(const PsmConfig& config) {
   require(p.segment_max_distance > 0.0, "segment_max_distance", "> 0", p.segment_max_distance);
   require(m.max_error > 0.0, "max_error", "> 0", m.max_error);
   require(m.weighting_factor > 0.0, "weighting_factor", "> 0", m.weighting_factor);
+  require(m.robust_scale_factor >= 0.0 && std::isfinite(m.robust_scale_factor), "robust_scale_factor", ">= 0",
+          m.robust_scale_factor);
+  require(m.robust_scale_floor > 0.0 && std::isfinite(m.robust_scale_floor), "robust_scale_floor", "> 0 m",
+          m.robust_scale_floor);
   require(m.min_valid_points >= 3, "min_valid_points", ">= 3", static_cast<double>(m.min_valid_points));
   require(m.orientation_window >= 1, "orientation_window", ">= 1", m.orientation_window);
   require(m.orientation_refine_window >= 1 && m.orientation_refine_window <= m.orientation_window,

@@ -1,5 +1,6 @@
 #include <polarscan/registration/psm_translation_step.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -59,6 +60,20 @@ void TranslationRows::build(const PreprocessedScan& reference, const BeamTable& 
       normal_row[j] = 1.0;
     }
   }
+}
+
+double robustResidualScale(const TranslationRows& rows, const ResampledScan& current,
+                           const ResidualSelection& selection, std::vector<float>& scratch) {
+  const ResidualBounds bounds(selection);
+  scratch.clear();
+  for (std::size_t j = 0; j < rows.range.size(); ++j) {
+    const float dr = rows.range[j] - current.range[j];
+    if (bounds.usable(rows.valid[j], current.flags[j], current.range[j], dr)) scratch.push_back(std::abs(dr));
+  }
+  if (scratch.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const auto middle = scratch.begin() + static_cast<long>(scratch.size() / 2);
+  std::nth_element(scratch.begin(), middle, scratch.end());
+  return 1.4826 * static_cast<double>(*middle);
 }
 
 TranslationStep estimateTranslation(const TranslationRows& rows, const ResampledScan& current,

@@ -381,15 +381,21 @@ TEST(PsmConfig, PresetsFollowTheGrid) {
   const PsmConfig lms = resolvePsmConfig(PsmConfig(), ScanGeometry::centered(181, M_PI), std::nullopt);
   EXPECT_EQ(lms.matching.orientation_window, 20);
   EXPECT_EQ(lms.matching.min_valid_points, 40u);
-  EXPECT_DOUBLE_EQ(lms.preprocessing.range_max, 10.0);
-  const PsmConfig utm = resolvePsmConfig(PsmConfig(), ScanGeometry::centered(1081, deg(270)), std::nullopt);
+  // By default no range cap beyond the data; the reference's caps are one flag away.
+  EXPECT_EQ(lms.preprocessing.range_max, std::numeric_limits<double>::infinity());
+  PsmConfig reference_cap;
+  reference_cap.preprocessing.reference_range_cap = true;
+  EXPECT_DOUBLE_EQ(resolvePsmConfig(reference_cap, ScanGeometry::centered(181, M_PI), std::nullopt).preprocessing.range_max,
+                   10.0);
+  const PsmConfig utm = resolvePsmConfig(reference_cap, ScanGeometry::centered(1081, deg(270)), std::nullopt);
   EXPECT_EQ(utm.matching.orientation_window, 200);
   EXPECT_EQ(utm.matching.min_valid_points, 300u);
   EXPECT_DOUBLE_EQ(utm.preprocessing.range_max, 7.0);
-  const PsmConfig urg = psmPreset(SensorModel::kHokuyoUrg04lx);
+  const PsmConfig urg = psmPreset(SensorModel::kHokuyoUrg04lx, true);
   EXPECT_EQ(urg.matching.orientation_window, 80);
   EXPECT_EQ(urg.matching.min_valid_points, 200u);
   EXPECT_DOUBLE_EQ(urg.preprocessing.range_max, 5.3);
+  EXPECT_EQ(psmPreset(SensorModel::kHokuyoUrg04lx).preprocessing.range_max, std::numeric_limits<double>::infinity());
   // An unknown grid (512 beams over 180 deg) scales the LMS200 preset: 20 deg of beams.
   const ScanGeometry odd = ScanGeometry::centered(512, deg(180));
   EXPECT_FALSE(presetModelForGeometry(odd).has_value());

@@ -28,4 +28,10 @@ inline Eigen::Vector3d planarPose(const Eigen::Matrix4f& m) {
   return Eigen::Vector3d(m(0, 3), m(1, 3), std::atan2(static_cast<double>(m(1, 0)), static_cast<double>(m(0, 0))));
 }
 
+/** \brief The inverse of a planar pose: if `pose` is frame B in frame A, the result is frame A in frame B. */
+inline Eigen::Vector3d inversePlanarPose(const Eigen::Vector3d& pose) {
+  const double c = std::cos(pose.z()), s = std::sin(pose.z());
+  return Eigen::Vector3d(-c * pose.x() - s * pose.y(), s * pose.x() - c * pose.y(), -pose.z());
+}
+
 }  // namespace polarscan

@@ -24,16 +24,27 @@ enum class MatcherKind {
   kNdt2d,  ///< pcl::NormalDistributionsTransform2D (Biber & Strasser 2003)
 };
 
+/** \brief Where the restoration targets come from. */
+enum class TargetSource {
+  kPaper,  ///< each scan on its own, Eqs. (13)-(14) (ScanRestoration)
+  kMoved,  ///< cross-scan detection after a first match (RobustScanMatching)
+};
+
 /** \brief What `polarscan eval` and `polarscan match` run: a matcher, optionally after restoring both
-  * scans with ScanRestoration (Lee et al. 2013, Section 3) and the given interpolation (Section 3.4).
+  * scans with ScanRestoration (Lee et al. 2013, Section 3) and the given interpolation (Section 3.4), or
+  * inside RobustScanMatching, which detects what moved between the scans and removes it (no
+  * interpolation) or restores it (with one).
   *
-  * Written `MATCHER[+INTERPOLATION]`: matcher `psm`, `icp`, `icp2d`, `ndt2d`; interpolation `linear`,
-  * `nearest`, `polynomial`, `cartesian`; e.g. "psm", "psm+linear", "icp+cartesian".
+  * Written `MATCHER[+INTERPOLATION][+moved]`: matcher `psm`, `icp`, `icp2d`, `ndt2d`; interpolation
+  * `linear`, `nearest`, `polynomial`, `cartesian`; e.g. "psm", "psm+linear", "icp+cartesian", "psm+moved"
+  * (moved returns removed), "psm+linear+moved" (restored with the linear interpolation).
   */
 struct Method {
   MatcherKind matcher = MatcherKind::kPsm;
-  /** \brief Restoration run on both scans before matching; none when empty. */
+  /** \brief Restoration run on both scans before matching (or of the moved targets); none when empty. */
   std::optional<Interpolation> restore;
+  /** \brief Where the targets come from; default kPaper. */
+  TargetSource targets = TargetSource::kPaper;
 };
 
 bool operator==(const Method& a, const Method& b);
@@ -46,7 +57,7 @@ std::string toString(const Method& method);
 
 /** \brief Parses a matcher name (case-sensitive). \throws MethodError listing the valid names. */
 MatcherKind parseMatcherKind(const std::string& name);
-/** \brief Parses `MATCHER[+INTERPOLATION]`. \throws MethodError naming the bad part and the valid names. */
+/** \brief Parses `MATCHER[+INTERPOLATION][+moved]`. \throws MethodError naming the bad part and the valid names. */
 Method parseMethod(const std::string& text);
 /** \brief Parses a comma-separated list ("psm,psm+linear,icp"); empty items and duplicates are errors.
   * \throws MethodError. */

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <Eigen/Core>
@@ -9,6 +10,8 @@
 
 #include <polarscan/evaluation/method.h>
 #include <polarscan/filters/scan_restorer.h>
+#include <polarscan/registration/psm_config.h>
+#include <polarscan/robust/robust_scan_matching.h>
 
 namespace polarscan {
 namespace evaluation {
@@ -71,13 +74,20 @@ struct Ndt2dConfig {
   double transformation_rotation_epsilon = 1e-3;
 };
 
-/** \brief Parameters of every matcher; PSM uses its own defaults, which follow each scan's geometry. */
+/** \brief Parameters of every matcher. */
 struct MatcherConfig {
+  /** \brief PSM's parameters ("preset" zeros follow each scan's geometry, or `psm_sensor`). */
+  PsmConfig psm;
+  /** \brief PSM's sensor preset; empty (default): the preset that fits the reference scan's grid. */
+  std::optional<SensorModel> psm_sensor;
   IcpConfig icp;
   Ndt2dConfig ndt2d;
   /** \brief The restoration filter's parameters (defaults: the paper's, see filters/scan_restorer.h); the
     * method's interpolation overrides `restoration.interpolation`. */
   RestorationParameters restoration;
+  /** \brief The robust pipeline of `+moved` methods (its restoration is `restoration` above; handling and
+    * interpolation follow the method). */
+  RobustMatchingConfig robust;
   /** \brief Fewer finite points than this in either (restored) scan fail before matching; default 3,
     * range >= 3. */
   std::size_t min_valid_points = 3;

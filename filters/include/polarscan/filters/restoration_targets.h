@@ -10,9 +10,10 @@ namespace polarscan {
 enum class TargetReason {
   kSegmentSize,        ///< a whole segment with c1 N <= l_i <= c2 N, Eq. (13)
   kCurvatureGradient,  ///< the run between two points with |theta| >= p inside another segment, Eq. (14)
+  kMoved,              ///< returns another scan saw through (cross-scan detection, robust/moved_returns.h)
 };
 
-/** \brief "size" or "gradient". */
+/** \brief "size", "gradient" or "moved". */
 const char* toString(TargetReason reason);
 
 /** \brief Beams first..last (inclusive) chosen as restoration target, and why. */

@@ -54,6 +54,11 @@ class ScanRestorer {
     * \throws std::invalid_argument for parameters out of range, ScanModelError for a malformed scan. */
   const ScanPoints& restore(const PolarScan& scan);
 
+  /** \brief Restores the given `targets` of `scan` (bearing order, not overlapping, within the scan)
+    * instead of those of Eqs. (13)-(14): segmentation, curvature function and interpolation as restore().
+    * \throws as restore(), and std::invalid_argument for targets off the scan or out of order. */
+  const ScanPoints& restore(const PolarScan& scan, const std::vector<RestorationTarget>& targets);
+
   /** \brief Records that a scan was passed through without restore(): empty diagnostics with `note`. */
   void passThrough(const std::string& note);
 
@@ -61,6 +66,10 @@ class ScanRestorer {
   const RestorationDiagnostics& getDiagnostics() const { return diagnostics_; }
 
  private:
+  /** Validates, converts the scan to points and segments it; false when it is passed through (< 3 returns). */
+  bool prepare(const PolarScan& scan);
+  /** Marks diagnostics_.targets and restores their runs. */
+  void restoreTargets(std::size_t beam_count);
   void markTargets(std::size_t beam_count);
   /** Restores every run with two anchors; a run of several targets that fails the occlusion test is
     * replaced in the diagnostics by its targets, each restored (or rejected) on its own. */

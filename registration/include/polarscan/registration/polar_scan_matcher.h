@@ -25,7 +25,10 @@ namespace polarscan {
   * Schedule: iterations alternate between an orientation step (first) and a translation step, each after
   * projecting and resampling the current scan with the latest estimate. The first orientation step
   * searches +-orientation_window beams, later ones +-orientation_refine_window (and the full window again
-  * when the narrow minimum lies on its edge). Stop when the last translation correction |dx| + |dy| is
+  * when the narrow minimum lies on its edge). With kSurfaceNormal rows (the default) and without
+  * repeat_orientation_search, only the first iteration is an orientation step: the translation step then
+  * estimates the rotation jointly. Each translation step re-weights its bearings robustly (C of the
+  * weights from the median residual, robust_scale_factor). Stop when the last translation correction |dx| + |dy| is
   * under stop_translation and the last rotation correction under stop_rotation for stop_count iterations
   * in a row, or at max_iterations.
   */
@@ -56,6 +59,9 @@ class PolarScanMatcher {
   void prepareReference();
   void projectAndResample(const Eigen::Vector3d& pose);
   ResidualSelection selection() const;
+  /** \brief `select` with C = min(C, max(floor, k sigma)^2), sigma the robust scale of the current
+    * residuals (robust_scale_factor k, robust_scale_floor); `select` itself when k = 0. */
+  ResidualSelection robustSelection(const ResidualSelection& select);
 
   PsmConfig config_;
   bool has_reference_ = false;
@@ -77,6 +83,7 @@ class PolarScanMatcher {
   Eigen::Vector3d resampled_pose_ = Eigen::Vector3d::Zero();
   MaskedRanges current_masked_;
   OrientationScratch orientation_scratch_;
+  std::vector<float> residual_scratch_;
 };
 
 }  // namespace polarscan

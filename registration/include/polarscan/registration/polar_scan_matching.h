@@ -95,9 +95,14 @@ class PolarScanMatching : public pcl::Registration<PointSource, PointTarget, flo
   /** \brief Minimum usable range [m]; default 0.1; [0, max range). */
   void setMinRange(double metres) { config_.preprocessing.range_min = metres; }
   double getMinRange() const { return config_.preprocessing.range_min; }
-  /** \brief Maximum usable range [m]; default 0 = preset (10 m LMS200, 5.3 m URG-04LX, 7 m UTM-30LX). */
+  /** \brief Maximum usable range [m]; default 0 = preset: no cap beyond the data (see
+    * setReferenceRangeCap); > min range, +infinity allowed. */
   void setMaxRange(double metres) { config_.preprocessing.range_max = metres; }
   double getMaxRange() const { return config_.preprocessing.range_max; }
+  /** \brief Preset range cap of the reference implementation (10 m LMS200, 5.3 m URG-04LX, 7 m UTM-30LX)
+    * instead of none; default false. */
+  void setReferenceRangeCap(bool reference) { config_.preprocessing.reference_range_cap = reference; }
+  bool getReferenceRangeCap() const { return config_.preprocessing.reference_range_cap; }
   /** \brief Segment break distance [m]; default 0.2; > 0. */
   void setSegmentMaxDistance(double metres) { config_.preprocessing.segment_max_distance = metres; }
   double getSegmentMaxDistance() const { return config_.preprocessing.segment_max_distance; }

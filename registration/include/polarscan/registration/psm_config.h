@@ -17,9 +17,15 @@ struct PsmPreprocessingConfig {
   int median_window = 5;
   /** \brief Readings at or below this range are never used [m]; default 0.1; range [0, range_max). */
   double range_min = 0.1;
-  /** \brief Readings at or beyond this range are never used [m]; default 0 = preset (10 m for the LMS200);
-    * range > range_min. */
+  /** \brief Readings at or beyond this range are never used [m]; default 0 = preset: no cap beyond the
+    * data (the scan's own maximum range: every reader already turns readings past the sensor's range_max
+    * into no-returns), or with reference_range_cap the reference implementation's cap (10 m LMS200, 5.3 m
+    * URG-04LX, 7 m UTM-30LX); range > range_min, +infinity allowed. */
   double range_max = 0.0;
+  /** \brief Whether the preset range_max is the reference implementation's cap instead of the data's own
+    * maximum; default false. The reference's 7-10 m caps drop the far walls that make the translation
+    * observable along corridors and in halls (see docs/evaluation.md); true reproduces Diosi's PSM. */
+  bool reference_range_cap = false;
   /** \brief A segment breaks where consecutive ranges differ by this much and the linear extrapolation of
     * the two previous readings misses too [m]; default 0.2; range > 0. */
   double segment_max_distance = 0.2;
@@ -63,6 +69,20 @@ struct PsmMatchingConfig {
   /** \brief Weighting factor C of the translation weights w = C / (dr^2 + C) [m^2]; default 0.49 (0.7^2);
     * range > 0. */
   double weighting_factor = 0.49;
+  /** \brief Robust re-weighting: each translation step uses C = min(weighting_factor, max(robust_scale_floor,
+    * k sigma)^2), sigma = 1.4826 median |dr| of its usable bearings, k this factor; default 3 (Cauchy-like
+    * weights that fall to 1/10 at 3 k sigma: people, open doors and wrong associations stop pulling the
+    * estimate once the static surfaces agree); range >= 0 (0: the reference's fixed C). */
+  double robust_scale_factor = 3.0;
+  /** \brief Smallest scale of the robust weights [m]; default 0.05 (a few times the range noise of indoor
+    * scanners, so a converged match is not weighted by its own noise); range > 0. */
+  double robust_scale_floor = 0.05;
+  /** \brief With kSurfaceNormal rows: whether every other iteration repeats the whole-beam orientation
+    * search (the reference's alternation); default false: it runs once, first, and the translation step
+    * refines the rotation jointly (the repeated search jitters by whole beams and lets the estimate slide
+    * along corridors: simulated corridor pairs 22.5 % -> 85 % with robust weights, docs/evaluation.md).
+    * kBearing rows always alternate (they carry no rotation). */
+  bool repeat_orientation_search = false;
   /** \brief Fewest bearings a step may use [beams]; default 0 = preset (40 for the LMS200); range >= 3. */
   std::size_t min_valid_points = 0;
   /** \brief Half-width W of the orientation search on its first step (and whenever the narrow search ends
@@ -110,17 +130,18 @@ struct PsmConfig {
   PsmMatchingConfig matching;
 };
 
-/** \brief The reference implementation's defaults for a sensor (psm-reference.md "Defaults per sensor"):
-  * range_max, min_valid_points, orientation_window and orientation_refine_window filled in.
+/** \brief The sensor-dependent defaults for a sensor (psm-reference.md "Defaults per sensor"):
+  * range_max, min_valid_points, orientation_window and orientation_refine_window filled in. range_max is
+  * +infinity (no cap beyond the data) unless `reference_range_cap`, then the reference's cap.
   *
   * LMS200 (181): 10 m, 40, 20, 5; URG-04LX: 5.3 m, 200, 80, 14; UTM-30LX (1081): 7 m, 300, 200, 20.
   * Models without a reference entry scale the LMS200 preset to their beam spacing (window 20 deg and
-  * refine window 5 deg worth of beams, min_valid_points 40/181 of the beams) and keep its 10 m, except the
-  * 181-beam UTM-30LX, which keeps the UTM-30LX cap of 7 m, and the 361-beam LMS200, capped at 30 m: at
-  * 0.5 deg the LMS200 runs in its 80 m mode (the MIT CSAIL and Radish logs), and a 10 m cap drops the far
+  * refine window 5 deg worth of beams, min_valid_points 40/181 of the beams) and keep its reference cap of
+  * 10 m, except the 181-beam UTM-30LX, which keeps the UTM-30LX cap of 7 m, and the 361-beam LMS200, capped
+  * at 30 m: at 0.5 deg the LMS200 runs in its 80 m mode (the MIT CSAIL and Radish logs), and a 10 m cap drops the far
   * walls that fix the translation along a corridor.
   */
-PsmConfig psmPreset(SensorModel model);
+PsmConfig psmPreset(SensorModel model, bool reference_range_cap = false);
 
 /** \brief The sensor preset that fits a scan grid, used when none was set explicitly.
   *

@@ -93,6 +93,12 @@ struct TranslationRows {
              const std::vector<Eigen::Vector2f>* normals);
 };
 
+/** \brief Robust scale of the range residuals: 1.4826 median |r_ref - r_cur| over the bearings `selection`
+  * lets a translation step use [m] (the standard deviation for Gaussian residuals, unmoved by up to half of
+  * them being outliers); NaN when no bearing is usable. `scratch` is a reused buffer. */
+double robustResidualScale(const TranslationRows& rows, const ResampledScan& current,
+                           const ResidualSelection& selection, std::vector<float>& scratch);
+
 /** \brief estimateTranslation on prebuilt rows: the normal rows (with the rotation column about
   * `position`) when `use_normals` and the rows have them, else Eq. (4)'s bearing rows. */
 TranslationStep estimateTranslation(const TranslationRows& rows, const ResampledScan& current,

@@ -1,0 +1,179 @@
+#pragma once
+
+#include <cmath>
+#include <exception>
+#include <limits>
+
+#include <pcl/common/transforms.h>
+#include <pcl/filters/filter.h>
+
+#include <polarscan/common/planar_pose.h>
+#include <polarscan/registration/polar_scan_matching.h>
+#include <polarscan/robust/robust_scan_matching.h>
+
+namespace polarscan {
+
+namespace detail {
+/** Reads pcl::Registration's protected iteration counter of any Registration through a member pointer. */
+template <typename Registration>
+struct IterationCount : Registration {
+  static int of(const Registration& r) { return r.*(&IterationCount::nr_iterations_); }
+};
+}  // namespace detail
+
+template <typename PointSource, typename PointTarget>
+RobustScanMatching<PointSource, PointTarget>::RobustScanMatching()
+    : clean_source_(new PointCloudSource), clean_target_(new PointCloudTarget) {
+  reg_name_ = "RobustScanMatching";
+  setMatcher(MatcherPtr(new PolarScanMatching<PointSource, PointTarget>));
+}
+
+template <typename PointSource, typename PointTarget>
+void RobustScanMatching<PointSource, PointTarget>::setMatcher(const MatcherPtr& matcher) {
+  matcher_ = matcher;
+  matcher_is_psm_ = dynamic_cast<PolarScanMatching<PointSource, PointTarget>*>(matcher.get()) != nullptr;
+}
+
+template <typename PointSource, typename PointTarget>
+Eigen::Matrix3d RobustScanMatching<PointSource, PointTarget>::fallbackCovariance() const {
+  const double t = config_.fallback_translation_sigma, r = config_.fallback_rotation_sigma;
+  return Eigen::Vector3d(t * t, t * t, r * r).asDiagonal();
+}
+
+template <typename PointSource, typename PointTarget>
+template <typename PointT>
+typename pcl::PointCloud<PointT>::ConstPtr RobustScanMatching<PointSource, PointTarget>::matcherInput(
+    const typename pcl::PointCloud<PointT>::ConstPtr& cloud) const {
+  if (matcher_is_psm_) return cloud;
+  typename pcl::PointCloud<PointT>::Ptr finite(new pcl::PointCloud<PointT>);
+  pcl::Indices kept;
+  pcl::removeNaNFromPointCloud(*cloud, *finite, kept);
+  return finite;
+}
+
+template <typename PointSource, typename PointTarget>
+bool RobustScanMatching<PointSource, PointTarget>::runMatcher(const typename PointCloudSource::ConstPtr& source,
+                                                             const typename PointCloudTarget::ConstPtr& target,
+                                                             const Eigen::Vector3d& guess, std::string& reason) {
+  if (auto* psm = dynamic_cast<PolarScanMatching<PointSource, PointTarget>*>(matcher_.get())) {
+    psm->setSourceScanGeometry(source_scan_.geometry);
+    psm->setTargetScanGeometry(target_scan_.geometry);
+  }
+  matcher_->setInputTarget(matcherInput<PointTarget>(target));
+  matcher_->setInputSource(matcherInput<PointSource>(source));
+  PointCloudSource aligned;
+  matcher_->align(aligned, planarTransform(guess));
+  nr_iterations_ += detail::IterationCount<Base>::of(*matcher_);
+  const Eigen::Vector3d pose = planarPose(matcher_->getFinalTransformation());
+  const auto* psm = dynamic_cast<const PolarScanMatching<PointSource, PointTarget>*>(matcher_.get());
+  if (!matcher_->hasConverged() || !pose.allFinite()) {
+    reason = psm ? psm->getFailureMessage() : matcher_->getClassName() + " did not converge";
+    return false;
+  }
+  pose_ = pose;
+  covariance_ = psm ? psm->getCovariance() : fallbackCovariance();
+  return true;
+}
+
+template <typename PointSource, typename PointTarget>
+template <typename PointT>
+void RobustScanMatching<PointSource, PointTarget>::clean(const PolarScan& scan, const MovedReturns& moved,
+                                                         pcl::PointCloud<PointT>& out) {
+  const std::size_t n = scan.ranges.size();
+  out.clear();
+  out.resize(n);
+  out.width = static_cast<std::uint32_t>(n);
+  out.height = 1;
+  out.is_dense = false;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const auto set = [&](std::size_t i, double x, double y) {
+    out[i].x = static_cast<float>(x);
+    out[i].y = static_cast<float>(y);
+    out[i].z = std::isfinite(x) ? 0.0f : nan;
+  };
+  if (config_.handling == MovedTargetHandling::kRestore) {
+    const ScanPoints& restored = restorer_.restore(scan, moved.targets);
+    for (std::size_t i = 0; i < n; ++i) set(i, restored[i].x(), restored[i].y());
+    const RestorationDiagnostics& d = restorer_.getDiagnostics();
+    for (const RestorationTarget& t : moved.targets)  // runs the interpolation could not restore: removed
+      for (std::size_t i = t.first; i <= t.last; ++i)
+        if (!d.restored[i]) set(i, nan, nan);
+    return;
+  }
+  std::size_t next = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    while (next < moved.targets.size() && moved.targets[next].last < i) ++next;
+    const bool removed = next < moved.targets.size() && moved.targets[next].first <= i;
+    const double a = scan.geometry.bearing(i), r = removed ? nan : scan.ranges[i];
+    set(i, r * std::cos(a), r * std::sin(a));
+  }
+}
+
+template <typename PointSource, typename PointTarget>
+void RobustScanMatching<PointSource, PointTarget>::computeTransformation(PointCloudSource& output,
+                                                                         const Matrix4& guess) {
+  converged_ = false;
+  nr_iterations_ = 0;
+  failure_.clear();
+  rematches_ = 0;
+  source_moved_ = MovedReturns();
+  target_moved_ = MovedReturns();
+  const Eigen::Vector3d start = planarPose(guess);
+  pose_ = start.allFinite() ? start : Eigen::Vector3d::Zero();
+  covariance_ = fallbackCovariance();
+  const auto publish = [&]() {
+    final_transformation_ = planarTransform(pose_);
+    transformation_ = final_transformation_;
+    pcl::transformPointCloud(*input_, output, final_transformation_);
+  };
+  try {
+    if (!start.allFinite()) throw std::invalid_argument("the initial guess is not finite");
+    try {
+      target_reader_.read(*target_, target_geometry_, target_scan_);
+    } catch (const std::exception& e) {
+      throw ScanModelError(std::string("target cloud: ") + e.what());
+    }
+    try {
+      source_reader_.read(*input_, source_geometry_, source_scan_);
+    } catch (const std::exception& e) {
+      throw ScanModelError(std::string("source cloud: ") + e.what());
+    }
+    config_.validate(target_scan_.geometry.angle_increment);
+    restorer_.setParameters(config_.restoration);
+    detector_.setParameters(config_.detection);
+    std::string reason;
+    converged_ = runMatcher(input_, target_, pose_, reason);
+    if (!converged_) failure_ = "first match: " + reason;
+    for (int round = 0; round < config_.max_rounds; ++round) {
+      const MovedReturns target_moved = detector_.detect(target_scan_, source_scan_, pose_, covariance_);
+      const MovedReturns source_moved =
+          detector_.detect(source_scan_, target_scan_, inversePlanarPose(pose_), covariance_);
+      const auto same = [](const MovedReturns& a, const MovedReturns& b) {
+        if (a.targets.size() != b.targets.size()) return false;
+        for (std::size_t k = 0; k < a.targets.size(); ++k)
+          if (a.targets[k].first != b.targets[k].first || a.targets[k].last != b.targets[k].last) return false;
+        return true;
+      };
+      if (same(target_moved, target_moved_) && same(source_moved, source_moved_)) break;  // incl. nothing moved
+      target_moved_ = target_moved;
+      source_moved_ = source_moved;
+      clean(target_scan_, target_moved_, *clean_target_);
+      clean(source_scan_, source_moved_, *clean_source_);
+      ++rematches_;
+      if (runMatcher(clean_source_, clean_target_, pose_, reason)) {
+        converged_ = true;
+        failure_.clear();
+      } else {
+        if (!converged_) failure_ = "rematch " + std::to_string(rematches_) + ": " + reason;
+        break;
+      }
+    }
+  } catch (const std::exception& e) {
+    converged_ = false;
+    failure_ = e.what();
+  }
+  if (!converged_ && failure_.empty()) failure_ = "did not converge";
+  publish();
+}
+
+}  // namespace polarscan
