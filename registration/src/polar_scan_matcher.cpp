@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <Eigen/Eigenvalues>
+
 #include <polarscan/common/angle.h>
 
 namespace polarscan {
@@ -118,9 +120,81 @@ PsmResult PolarScanMatcher::match(const PolarScan& current, const Eigen::Vector3
   current_beams_.build(current_.geometry);
   resampled_valid_ = false;
 
+  Run run = iterate(result.pose, true, callback);
+  MatchQuality quality = evaluate(run);
+  if (run.failure == PsmFailure::kNone && quality.translation_condition < m.restart_condition)
+    restartAlongWeakDirection(run, quality);
+  result.pose = run.pose;
+  result.iterations = run.iterations;
+  result.failure = run.failure;
+  result.message = run.message;
+  result.mean_residual = quality.mean_residual;
+  result.used_bearings = quality.used;
+  result.covariance = quality.covariance;
+  if (result.failure != PsmFailure::kNone) return result;
+  if (quality.translation_condition < m.singular_ratio) {
+    std::ostringstream os;
+    os << "the translation is not observable: the surfaces constrain one direction " << quality.translation_condition
+       << " times as much as the other (< singular_ratio " << m.singular_ratio << "), e.g. a featureless corridor";
+    return fail(PsmFailure::kSingularTranslation, os.str());
+  }
+  if (!run.stopped && m.failure_after_max_iterations) {
+    std::ostringstream os;
+    os << "the stop rule did not hold within " << m.max_iterations << " iterations";
+    return fail(PsmFailure::kMaxIterations, os.str());
+  }
+  result.converged = true;
+  return result;
+}
+
+MatchQuality PolarScanMatcher::evaluate(Run& run) {
+  if (std::abs(run.pose.z()) > M_PI) run.pose.z() = wrapAngle(run.pose.z());
+  projectAndResample(run.pose);
+  return evaluateMatch(translation_rows_, resampled_, run.pose, run.selection, config_.matching.residual_sigma_floor);
+}
+
+double PolarScanMatcher::agreement(const Eigen::Vector3d& pose) {
+  projectAndResample(pose);
+  const ResidualBounds bounds(selection());
+  const double c = config_.matching.robust_scale_floor * config_.matching.robust_scale_floor;
+  double sum = 0.0;
+  for (std::size_t j = 0; j < resampled_.range.size(); ++j) {
+    const float dr = translation_rows_.range[j] - resampled_.range[j];
+    if (bounds.usable(translation_rows_.valid[j], resampled_.flags[j], resampled_.range[j], dr))
+      sum += c / (static_cast<double>(dr) * dr + c);
+  }
+  return sum;
+}
+
+void PolarScanMatcher::restartAlongWeakDirection(Run& run, MatchQuality& quality) {
+  const PsmMatchingConfig& m = config_.matching;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(quality.covariance.topLeftCorner<2, 2>());
+  const Eigen::Vector2d weak = eigen.eigenvectors().col(1);  // the largest variance
+  double best_score = agreement(run.pose);
+  int iterations = run.iterations;
+  for (const double side : {1.0, -1.0}) {
+    Eigen::Vector3d start = run.pose;
+    start.head<2>() += side * m.restart_distance * weak;
+    Run candidate = iterate(start, false, IterationCallback());
+    iterations += candidate.iterations;
+    if (candidate.failure != PsmFailure::kNone) continue;
+    if (std::abs(candidate.pose.z()) > M_PI) candidate.pose.z() = wrapAngle(candidate.pose.z());
+    const double score = agreement(candidate.pose);
+    if (score > best_score) {
+      best_score = score;
+      run = candidate;
+    }
+  }
+  run.iterations = iterations;
+  quality = evaluate(run);
+}
+
+PolarScanMatcher::Run PolarScanMatcher::iterate(const Eigen::Vector3d& start, bool search_orientation,
+                                                const IterationCallback& callback) {
+  const PsmMatchingConfig& m = config_.matching;
+  const std::size_t min_valid = m.min_valid_points;
   const double increment = reference_.geometry.angle_increment;
   const ResidualSelection select = selection();
-  ResidualSelection step_select = select;  // with the weights of the last translation step
   OrientationSearchOptions orientation_options;
   orientation_options.min_common = min_valid;
   orientation_options.refinement = m.translation_jacobian == PsmTranslationJacobian::kSurfaceNormal
@@ -129,19 +203,24 @@ PsmResult PolarScanMatcher::match(const PolarScan& current, const Eigen::Vector3
   orientation_options.min_curvature = kMinOrientationCurvature;
   orientation_options.max_error = m.max_error;
   orientation_options.weighting_factor = m.weighting_factor;
-  Eigen::Vector3d pose = result.pose;
+  Run run;
+  run.selection = select;
+  const auto fail = [&run](PsmFailure reason, const std::string& message) {
+    run.failure = reason;
+    run.message = message;
+  };
+  ResidualSelection& step_select = run.selection;
+
+  Eigen::Vector3d pose = start;
   double last_translation = 0.0, last_rotation = 0.0;
   int small_in_a_row = 0;
-  bool stopped = false;
-  bool first_orientation = true;
-  result.failure = PsmFailure::kNone;
-  result.message.clear();
-  for (int iter = 0; iter < m.max_iterations && result.failure == PsmFailure::kNone; ++iter) {
+  bool first_orientation = search_orientation;
+  for (int iter = 0; iter < m.max_iterations && run.failure == PsmFailure::kNone; ++iter) {
     projectAndResample(pose);
     // With kSurfaceNormal rows the translation step carries the rotation, so the whole-beam search may
     // run only once (first); the reference alternates throughout.
     const bool alternate = m.repeat_orientation_search || m.translation_jacobian != PsmTranslationJacobian::kSurfaceNormal;
-    if (iter % 2 == 0 && (alternate || first_orientation)) {
+    if (iter % 2 == 0 && (alternate ? search_orientation || iter > 0 : first_orientation)) {
       fillMasked(resampled_.range, [this](std::size_t j) { return resampled_.flags[j] == 0; }, current_masked_);
       OrientationSearchOptions search = orientation_options;
       search.window = first_orientation ? m.orientation_window : m.orientation_refine_window;
@@ -165,7 +244,8 @@ PsmResult PolarScanMatcher::match(const PolarScan& current, const Eigen::Vector3
       step_select = robustSelection(select);
       const TranslationStep step =
           estimateTranslation(translation_rows_, resampled_, step_select,
-                              m.translation_jacobian == PsmTranslationJacobian::kSurfaceNormal, pose.head<2>());
+                              m.translation_jacobian == PsmTranslationJacobian::kSurfaceNormal, pose.head<2>(),
+                              m.singular_ratio);
       std::ostringstream os;
       if (step.common < min_valid) {
         os << "translation step: only " << step.common << " bearings are seen by both scans, at least " << min_valid
@@ -179,9 +259,8 @@ PsmResult PolarScanMatcher::match(const PolarScan& current, const Eigen::Vector3
         fail(PsmFailure::kDiverged, os.str());
         break;
       }
-      if (step.condition < m.singular_ratio) {
-        os << "translation step: singular system (eigenvalue ratio " << step.condition << " < singular_ratio "
-           << m.singular_ratio << ")";
+      if (!(step.condition > 0.0)) {
+        os << "translation step: singular system (no bearing constrains one direction)";
         fail(PsmFailure::kSingularTranslation, os.str());
         break;
       }
@@ -195,36 +274,16 @@ PsmResult PolarScanMatcher::match(const PolarScan& current, const Eigen::Vector3
       last_translation = step.correction.cwiseAbs().sum();
       if (step.rotation != 0.0) last_rotation = std::abs(step.rotation);
     }
-    result.iterations = iter + 1;
+    run.iterations = iter + 1;
     if (callback) callback(pose);
     small_in_a_row = (last_translation < m.stop_translation && last_rotation < m.stop_rotation) ? small_in_a_row + 1 : 0;
     if (small_in_a_row >= m.stop_count) {
-      stopped = true;
+      run.stopped = true;
       break;
     }
   }
-  if (std::abs(pose.z()) > M_PI) pose.z() = wrapAngle(pose.z());
-  result.pose = pose;
-  projectAndResample(pose);
-  const MatchQuality quality =
-      evaluateMatch(translation_rows_, resampled_, pose, step_select, m.residual_sigma_floor);
-  result.mean_residual = quality.mean_residual;
-  result.used_bearings = quality.used;
-  result.covariance = quality.covariance;
-  if (result.failure != PsmFailure::kNone) return result;
-  if (quality.translation_condition < m.singular_ratio) {
-    std::ostringstream os;
-    os << "the translation is not observable: the surfaces constrain one direction " << quality.translation_condition
-       << " times as much as the other (< singular_ratio " << m.singular_ratio << "), e.g. a featureless corridor";
-    return fail(PsmFailure::kSingularTranslation, os.str());
-  }
-  if (!stopped && m.failure_after_max_iterations) {
-    std::ostringstream os;
-    os << "the stop rule did not hold within " << m.max_iterations << " iterations";
-    return fail(PsmFailure::kMaxIterations, os.str());
-  }
-  result.converged = true;
-  return result;
+  run.pose = pose;
+  return run;
 }
 
 }  // namespace polarscan

@@ -21,12 +21,14 @@ struct SensorDefaults {
   int orientation_refine_window;
 };
 
-/** LMS200-181 scaled to a grid: windows of 20 and 5 deg, min_valid_points 40/181 of the beams. */
+/** LMS200-181 scaled to a grid: windows of 20 and 5 deg; min_valid_points stays the LMS200's 40 bearings
+  * (enough to fix a pose; a share of the beams would reject sparse scans of fine grids, e.g. the 132
+  * returns of a 512-beam Hokuyo in an open room against 113 = 40/181 of its beams). */
 SensorDefaults scaledLms200(const ScanGeometry& g, double range_max) {
   const double beams_per_degree = kDegree / g.angle_increment;
   SensorDefaults d;
   d.range_max = range_max;
-  d.min_valid_points = static_cast<std::size_t>(std::lround(40.0 / 181.0 * static_cast<double>(g.beam_count)));
+  d.min_valid_points = 40;
   d.orientation_window = std::max(1, static_cast<int>(std::lround(20.0 * beams_per_degree)));
   d.orientation_refine_window = std::max(1, static_cast<int>(std::lround(5.0 * beams_per_degree)));
   return d;
@@ -100,6 +102,8 @@ void validatePsmConfig(const PsmConfig& config) {
           m.robust_scale_factor);
   require(m.robust_scale_floor > 0.0 && std::isfinite(m.robust_scale_floor), "robust_scale_floor", "> 0 m",
           m.robust_scale_floor);
+  require(m.restart_condition >= 0.0 && m.restart_condition < 1.0, "restart_condition", "[0, 1)", m.restart_condition);
+  require(m.restart_distance > 0.0 && std::isfinite(m.restart_distance), "restart_distance", "> 0 m", m.restart_distance);
   require(m.min_valid_points >= 3, "min_valid_points", ">= 3", static_cast<double>(m.min_valid_points));
   require(m.orientation_window >= 1, "orientation_window", ">= 1", m.orientation_window);
   require(m.orientation_refine_window >= 1 && m.orientation_refine_window <= m.orientation_window,

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include <polarscan/registration/symmetric_2x2.h>
@@ -68,7 +70,8 @@ double robustResidualScale(const TranslationRows& rows, const ResampledScan& cur
   scratch.clear();
   for (std::size_t j = 0; j < rows.range.size(); ++j) {
     const float dr = rows.range[j] - current.range[j];
-    if (bounds.usable(rows.valid[j], current.flags[j], current.range[j], dr)) scratch.push_back(std::abs(dr));
+    static const bool perp = getenv("PS_PERP") != nullptr;
+    if (bounds.usable(rows.valid[j], current.flags[j], current.range[j], dr)) scratch.push_back(std::abs(dr) * (perp && rows.has_normals ? std::abs(rows.incidence[j]) : 1.0f));
   }
   if (scratch.empty()) return std::numeric_limits<double>::quiet_NaN();
   const auto middle = scratch.begin() + static_cast<long>(scratch.size() / 2);
@@ -78,7 +81,7 @@ double robustResidualScale(const TranslationRows& rows, const ResampledScan& cur
 
 TranslationStep estimateTranslation(const TranslationRows& rows, const ResampledScan& current,
                                     const ResidualSelection& selection, bool use_normals,
-                                    const Eigen::Vector2d& position) {
+                                    const Eigen::Vector2d& position, double min_condition) {
   TranslationStep step;
   use_normals = use_normals && rows.has_normals;
   const ResidualBounds bounds(selection);
@@ -100,7 +103,9 @@ TranslationStep estimateTranslation(const TranslationRows& rows, const Resampled
     common += both;
     used += use;
     const double d = use ? dr : 0.0f;
-    const double w = c / (d * d + c) * (use ? 1.0 : 0.0);
+    static const bool perp = getenv("PS_PERP") != nullptr;
+    const double dw = perp ? d * scale[j] : d;
+    const double w = c / (dw * dw + c) * (use ? 1.0 : 0.0);
     // Perpendicular distance (n . u) dr = n . (dt + dtheta perp(p - t)), p the reference point.
     const double e = d * scale[j];
     const double h2 = h0[j] * -(rows.py[j] - position.y()) + h1[j] * (rows.px[j] - position.x());
@@ -113,6 +118,15 @@ TranslationStep estimateTranslation(const TranslationRows& rows, const Resampled
   step.used = static_cast<std::size_t>(used);
   if (step.used == 0) return step;
   step.condition = eigenvalueRatio(a.s00, a.s01, a.s11);
+  if (step.condition > 0.0 && step.condition < min_condition) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen((Eigen::Matrix2d() << a.s00, a.s01, a.s01, a.s11).finished());
+    const Eigen::Vector2d weak = eigen.eigenvectors().col(0);
+    const double raise = min_condition * eigen.eigenvalues()(1) - eigen.eigenvalues()(0);
+    a.s00 += raise * weak.x() * weak.x();
+    a.s01 += raise * weak.x() * weak.y();
+    a.s11 += raise * weak.y() * weak.y();
+    step.damped = true;
+  }
   if (use_normals) {
     const Eigen::Matrix3d system = a.matrix();
     const Eigen::Vector3d x = system.ldlt().solve(Eigen::Vector3d(b0, b1, b2));

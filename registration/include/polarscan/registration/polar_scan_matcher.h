@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -56,6 +57,26 @@ class PolarScanMatcher {
                   const IterationCallback& callback = IterationCallback());
 
  private:
+  /** \brief The outcome of one run of iterations from a start pose. */
+  struct Run {
+    Eigen::Vector3d pose = Eigen::Vector3d::Zero();
+    PsmFailure failure = PsmFailure::kNone;
+    std::string message;
+    int iterations = 0;
+    bool stopped = false;
+    /** \brief The selection (robust weights) of the last translation step. */
+    ResidualSelection selection;
+  };
+  /** \brief Iterations from `start`, beginning with the orientation search when `search_orientation`. */
+  Run iterate(const Eigen::Vector3d& start, bool search_orientation, const IterationCallback& callback);
+  /** \brief Wraps the run's angle and evaluates the match at its pose. */
+  MatchQuality evaluate(Run& run);
+  /** \brief Protection against a neighbouring minimum of repeated structure: reruns from the pose moved
+    * +-restart_distance along the least constrained direction and keeps the run with the largest agreement. */
+  void restartAlongWeakDirection(Run& run, MatchQuality& quality);
+  /** \brief Sum over the usable bearings of s^2 / (dr^2 + s^2), s = robust_scale_floor: how many bearings
+    * agree at `pose` (a robust likelihood; larger is better). */
+  double agreement(const Eigen::Vector3d& pose);
   void prepareReference();
   void projectAndResample(const Eigen::Vector3d& pose);
   ResidualSelection selection() const;

@@ -83,6 +83,13 @@ struct PsmMatchingConfig {
     * along corridors: simulated corridor pairs 22.5 % -> 85 % with robust weights, docs/evaluation.md).
     * kBearing rows always alternate (they carry no rotation). */
   bool repeat_orientation_search = false;
+  /** \brief A converged match whose translation condition (smallest / largest eigenvalue of its
+    * information) is below this is rerun from +-restart_distance along its least constrained direction,
+    * and the run on which most bearings agree is kept (protection against the neighbouring minima of
+    * repeated structure: door recesses along a corridor); default 0.1; range [0, 1) (0: never). */
+  double restart_condition = 0.1;
+  /** \brief Offset of those restarts [m]; default 0.3; range > 0. */
+  double restart_distance = 0.3;
   /** \brief Fewest bearings a step may use [beams]; default 0 = preset (40 for the LMS200); range >= 3. */
   std::size_t min_valid_points = 0;
   /** \brief Half-width W of the orientation search on its first step (and whenever the narrow search ends
@@ -136,7 +143,7 @@ struct PsmConfig {
   *
   * LMS200 (181): 10 m, 40, 20, 5; URG-04LX: 5.3 m, 200, 80, 14; UTM-30LX (1081): 7 m, 300, 200, 20.
   * Models without a reference entry scale the LMS200 preset to their beam spacing (window 20 deg and
-  * refine window 5 deg worth of beams, min_valid_points 40/181 of the beams) and keep its reference cap of
+  * refine window 5 deg worth of beams, min_valid_points 40 as the LMS200) and keep its reference cap of
   * 10 m, except the 181-beam UTM-30LX, which keeps the UTM-30LX cap of 7 m, and the 361-beam LMS200, capped
   * at 30 m: at 0.5 deg the LMS200 runs in its 80 m mode (the MIT CSAIL and Radish logs), and a 10 m cap drops the far
   * walls that fix the translation along a corridor.

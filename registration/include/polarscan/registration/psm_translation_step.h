@@ -67,8 +67,10 @@ struct TranslationStep {
   std::size_t common = 0;
   /** \brief Of those, the bearings that entered the system. */
   std::size_t used = 0;
-  /** \brief Smallest / largest eigenvalue of H^T W H (0 when nothing was used). */
+  /** \brief Smallest / largest eigenvalue of H^T W H (0 when nothing was used), before any damping. */
   double condition = 0.0;
+  /** \brief True when the system was damped along its weak direction (condition < min_condition). */
+  bool damped = false;
 };
 
 /** \brief The reference side of the translation step's rows, built once per reference scan (see
@@ -100,10 +102,14 @@ double robustResidualScale(const TranslationRows& rows, const ResampledScan& cur
                            const ResidualSelection& selection, std::vector<float>& scratch);
 
 /** \brief estimateTranslation on prebuilt rows: the normal rows (with the rotation column about
-  * `position`) when `use_normals` and the rows have them, else Eq. (4)'s bearing rows. */
+  * `position`) when `use_normals` and the rows have them, else Eq. (4)'s bearing rows. When the translation
+  * block's condition lies in (0, min_condition), its smallest eigenvalue is raised to min_condition times
+  * the largest (Levenberg-Marquardt damping along the weak direction only: a corridor step then moves
+  * little along the corridor instead of failing). */
 TranslationStep estimateTranslation(const TranslationRows& rows, const ResampledScan& current,
                                     const ResidualSelection& selection, bool use_normals,
-                                    const Eigen::Vector2d& position = Eigen::Vector2d::Zero());
+                                    const Eigen::Vector2d& position = Eigen::Vector2d::Zero(),
+                                    double min_condition = 0.0);
 
 /** \brief Solves H^T W H (dx, dy) = H^T W dr, dr_j = r_ref,j - r_cur,j, over the usable reference
   * bearings j, with the rows of Eq. (4) H_j = (cos phi_j, sin phi_j); or when `normals` is given (one per
