@@ -29,6 +29,8 @@ void MovedReturnParameters::validate(double angle_increment) const {
   require(segment_share > 0.0 && segment_share <= 1.0, "segment_share", "(0, 1]", segment_share);
   require(min_run >= 1, "min_run", ">= 1", static_cast<double>(min_run));
   require(widen <= 5, "widen", "0 to 5", static_cast<double>(widen));
+  require(min_resolved_beams >= 0.0 && std::isfinite(min_resolved_beams), "min_resolved_beams", ">= 0",
+          min_resolved_beams);
   segmentation.validate(angle_increment);
 }
 
@@ -47,7 +49,7 @@ const MovedReturns& MovedReturnDetector::detect(const PolarScan& scan, const Pol
     throw std::invalid_argument("moved-return detection: the pose or its covariance is not finite");
   result_ = MovedReturns();
   classifyReturns(scan, other, other_pose, covariance);
-  decidePerSegment(scan);
+  decidePerSegment(scan, other);
   return result_;
 }
 
@@ -94,7 +96,7 @@ void MovedReturnDetector::classifyReturns(const PolarScan& scan, const PolarScan
   }
 }
 
-void MovedReturnDetector::decidePerSegment(const PolarScan& scan) {
+void MovedReturnDetector::decidePerSegment(const PolarScan& scan, const PolarScan& other) {
   if (result_.moved_count == 0) return;
   if (directions_.size() != scan.geometry.beam_count || directions_geometry_ != scan.geometry) {
     bearingDirections(scan.geometry, directions_);
@@ -102,8 +104,17 @@ void MovedReturnDetector::decidePerSegment(const PolarScan& scan) {
   }
   toScanPoints(scan, directions_, points_);
   segmentScan(scan, points_, parameters_.segmentation, segmentation_);
-  const std::vector<ReturnEvidence>& ev = result_.evidence;
+  std::vector<ReturnEvidence>& ev = result_.evidence;
+  const double min_beams = parameters_.min_resolved_beams * other.geometry.angle_increment / scan.geometry.angle_increment;
   for (const Segment& s : segmentation_.segments) {
+    if (static_cast<double>(s.size()) < min_beams) {  // may lie between the other scan's rays
+      for (std::size_t i = s.first; i <= s.last; ++i)
+        if (ev[i] == ReturnEvidence::kMoved) {
+          ev[i] = ReturnEvidence::kUnseen;
+          --result_.moved_count;
+        }
+      continue;
+    }
     std::size_t moved = 0, tested = 0;
     for (std::size_t i = s.first; i <= s.last; ++i) {
       moved += ev[i] == ReturnEvidence::kMoved;

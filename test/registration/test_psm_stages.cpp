@@ -22,8 +22,11 @@ namespace {
 
 const float kNaN = std::numeric_limits<float>::quiet_NaN();
 
+/** The LMS200 reference preprocessing, with its 10 m range cap. */
 PsmPreprocessingConfig lms200Preprocessing() {
-  return resolvePsmConfig(PsmConfig(), ScanGeometry::centered(181, M_PI), std::nullopt).preprocessing;
+  PsmConfig config;
+  config.preprocessing.reference_range_cap = true;
+  return resolvePsmConfig(config, ScanGeometry::centered(181, M_PI), std::nullopt).preprocessing;
 }
 
 PreprocessedScan preprocessed(const Scene& scene, const Pose2& pose, int median_window = 5) {

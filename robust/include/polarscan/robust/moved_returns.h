@@ -33,8 +33,14 @@ struct MovedReturnParameters {
     * whole, whatever its angular size [fraction]; default 0.5; range (0, 1]. */
   double segment_share = 0.5;
   /** \brief Fewest moved returns of a run that splits off a mostly static segment (a person beside a
-    * wall) [beams]; default 2 (a single one may be a noise outlier); range >= 1. */
+    * wall) [beams]; default 1 (a leg against a far wall is one or two beams; a single noise outlier would
+    * need 10 sigma to pass the margin); range >= 1. */
   std::size_t min_run = 2;
+  /** \brief A segment whose angular width (its beams times its grid's increment) is below this many
+    * increments of the other scan's grid may fall between the other scan's rays (a chair leg of a few cm),
+    * so its rays passing beside it prove nothing: it gets no moved evidence [beams of the other scan];
+    * default 1.5; range >= 0. */
+  double min_resolved_beams = 1.5;
   /** \brief Beams by which a split-off run is widened on each side inside its segment (the mixed returns
     * between a person and the wall behind) [beams]; default 1; range 0 to 5. */
   std::size_t widen = 1;
@@ -71,7 +77,8 @@ struct MovedReturns {
   * min_margin, where sigma_p^2 = lambda_max(Sigma_xy) + rho^2 Sigma_theta (the first match's covariance
   * moved to the return at range rho). A return some ray stops at is *static*; anything else is *unseen*.
   *
-  * Decisions are per segment (ABD, Section 3.1): a segment whose moved returns make up segment_share of
+  * Decisions are per segment (ABD, Section 3.1). A segment narrower than min_resolved_beams of the other
+  * scan's beams may lie between its rays and gives no evidence. A segment whose moved returns make up segment_share of
   * its tested (moved or static) returns is a target whatever its size (a leg at 3 m, a door panel seen
   * through in the other scan); inside other segments, runs of at least min_run moved returns (unseen ones
   * may interrupt a run, static ones end it) are split off, widened by `widen` beams (a person beside a
@@ -96,7 +103,7 @@ class MovedReturnDetector {
  private:
   void classifyReturns(const PolarScan& scan, const PolarScan& other, const Eigen::Vector3d& other_pose,
                        const Eigen::Matrix3d& covariance);
-  void decidePerSegment(const PolarScan& scan);
+  void decidePerSegment(const PolarScan& scan, const PolarScan& other);
   void addTarget(std::size_t first, std::size_t last);
 
   MovedReturnParameters parameters_;

@@ -1,0 +1,7 @@
+polarscan_add_test(test_robust
+  SOURCES test_moved_returns.cpp
+  DEPENDS polarscan::robust polarscan::simulation)
+# Instantiates PCL's ICP (~12 s, 1 GB to compile): the pipeline in front of ICP.
+polarscan_add_test(test_robust_matching
+  SOURCES test_robust_matching.cpp
+  DEPENDS polarscan::robust polarscan::simulation pcl_registration pcl_search pcl_kdtree)
