@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 
 #include <Eigen/Cholesky>
@@ -67,15 +66,17 @@ void TranslationRows::build(const PreprocessedScan& reference, const BeamTable& 
 double robustResidualScale(const TranslationRows& rows, const ResampledScan& current,
                            const ResidualSelection& selection, std::vector<float>& scratch) {
   const ResidualBounds bounds(selection);
-  scratch.clear();
-  for (std::size_t j = 0; j < rows.range.size(); ++j) {
+  const std::size_t n = rows.range.size();
+  scratch.resize(n);
+  std::size_t used = 0;
+  for (std::size_t j = 0; j < n; ++j) {  // branch-free compaction of the usable |dr|
     const float dr = rows.range[j] - current.range[j];
-    static const bool perp = getenv("PS_PERP") != nullptr;
-    if (bounds.usable(rows.valid[j], current.flags[j], current.range[j], dr)) scratch.push_back(std::abs(dr) * (perp && rows.has_normals ? std::abs(rows.incidence[j]) : 1.0f));
+    scratch[used] = std::abs(dr);
+    used += bounds.usable(rows.valid[j], current.flags[j], current.range[j], dr);
   }
-  if (scratch.empty()) return std::numeric_limits<double>::quiet_NaN();
-  const auto middle = scratch.begin() + static_cast<long>(scratch.size() / 2);
-  std::nth_element(scratch.begin(), middle, scratch.end());
+  if (used == 0) return std::numeric_limits<double>::quiet_NaN();
+  const auto middle = scratch.begin() + static_cast<long>(used / 2);
+  std::nth_element(scratch.begin(), middle, scratch.begin() + static_cast<long>(used));
   return 1.4826 * static_cast<double>(*middle);
 }
 
@@ -103,9 +104,7 @@ TranslationStep estimateTranslation(const TranslationRows& rows, const Resampled
     common += both;
     used += use;
     const double d = use ? dr : 0.0f;
-    static const bool perp = getenv("PS_PERP") != nullptr;
-    const double dw = perp ? d * scale[j] : d;
-    const double w = c / (dw * dw + c) * (use ? 1.0 : 0.0);
+    const double w = c / (d * d + c) * (use ? 1.0 : 0.0);
     // Perpendicular distance (n . u) dr = n . (dt + dtheta perp(p - t)), p the reference point.
     const double e = d * scale[j];
     const double h2 = h0[j] * -(rows.py[j] - position.y()) + h1[j] * (rows.px[j] - position.x());

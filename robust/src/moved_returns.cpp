@@ -70,22 +70,24 @@ void MovedReturnDetector::classifyReturns(const PolarScan& scan, const PolarScan
   const double noise = 2.0 * parameters_.range_noise * parameters_.range_noise + std::max(0.0, sigma_xy);
   const long m = static_cast<long>(other.ranges.size());
   const long k = parameters_.neighbour_beams;
+  const double half_window = 0.5 * static_cast<double>(k - 1);
+  const double k2 = parameters_.confidence * parameters_.confidence;
+  const double min_margin2 = parameters_.min_margin * parameters_.min_margin;
   result_.evidence.assign(n, ReturnEvidence::kNoReturn);
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(scan.ranges[i])) continue;
     ReturnEvidence& evidence = result_.evidence[i];
     evidence = ReturnEvidence::kUnseen;
     const double rho = projected_.range[i];
-    const double index = projected_.index[i];
-    const long first = std::lround(index - 0.5 * static_cast<double>(k - 1));
-    if (!std::isfinite(rho) || !std::isfinite(index) || first < 0 || first + k > m) continue;
-    const double margin =
-        std::max(parameters_.min_margin, parameters_.confidence * std::sqrt(noise + rho * rho * sigma_theta));
+    const double start = std::floor(projected_.index[i] - half_window + 0.5);  // the k nearest beams
+    if (!(start >= 0.0 && start + static_cast<double>(k) <= static_cast<double>(m)) || !std::isfinite(rho)) continue;
+    const double margin2 = k2 * (noise + rho * rho * sigma_theta);
+    const double margin = margin2 > min_margin2 ? std::sqrt(margin2) : parameters_.min_margin;
     bool all_beyond = true, any_near = false;
-    for (long j = first; j < first + k; ++j) {
-      const double r = other.ranges[static_cast<std::size_t>(j)];
-      if (!std::isfinite(r) || r <= rho + margin) all_beyond = false;
-      if (std::abs(r - rho) <= margin) any_near = true;
+    for (long j = static_cast<long>(start); j < static_cast<long>(start) + k; ++j) {
+      const double r = other.ranges[static_cast<std::size_t>(j)];  // NaN: no return, no evidence
+      all_beyond = all_beyond && r > rho + margin;
+      any_near = any_near || std::abs(r - rho) <= margin;
     }
     if (all_beyond) {
       evidence = ReturnEvidence::kMoved;

@@ -123,6 +123,7 @@ class RobustScanMatching : public pcl::Registration<PointSource, PointTarget, fl
   using Base::reg_name_;
   using Base::target_;
   using Base::transformation_;
+  using Base::tree_;
 
  private:
   /** \brief Aligns the matcher on (source, target) from `guess`; updates pose_, covariance_, converged
@@ -146,6 +147,7 @@ class RobustScanMatching : public pcl::Registration<PointSource, PointTarget, fl
   ScanCloudReader<PointTarget> target_reader_;
   PolarScan source_scan_;
   PolarScan target_scan_;
+  BeamTable beams_;
   MovedReturnDetector detector_;
   ScanRestorer restorer_;
   MovedReturns source_moved_;

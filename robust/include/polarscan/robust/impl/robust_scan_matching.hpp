@@ -8,6 +8,7 @@
 #include <pcl/filters/filter.h>
 
 #include <polarscan/common/planar_pose.h>
+#include <polarscan/registration/finite_point_search.h>
 #include <polarscan/registration/polar_scan_matching.h>
 #include <polarscan/robust/robust_scan_matching.h>
 
@@ -25,6 +26,7 @@ template <typename PointSource, typename PointTarget>
 RobustScanMatching<PointSource, PointTarget>::RobustScanMatching()
     : clean_source_(new PointCloudSource), clean_target_(new PointCloudTarget) {
   reg_name_ = "RobustScanMatching";
+  tree_.reset(new FiniteTargetSearch<PointTarget>());  // align() never needs the base class's kd-tree
   setMatcher(MatcherPtr(new PolarScanMatching<PointSource, PointTarget>));
 }
 
@@ -100,12 +102,13 @@ void RobustScanMatching<PointSource, PointTarget>::clean(const PolarScan& scan, 
         if (!d.restored[i]) set(i, nan, nan);
     return;
   }
+  beams_.build(scan.geometry);
   std::size_t next = 0;
   for (std::size_t i = 0; i < n; ++i) {
     while (next < moved.targets.size() && moved.targets[next].last < i) ++next;
     const bool removed = next < moved.targets.size() && moved.targets[next].first <= i;
-    const double a = scan.geometry.bearing(i), r = removed ? nan : scan.ranges[i];
-    set(i, r * std::cos(a), r * std::sin(a));
+    const float r = removed ? nan : scan.ranges[i];
+    set(i, r * beams_.cos[i], r * beams_.sin[i]);
   }
 }
 
@@ -144,7 +147,13 @@ void RobustScanMatching<PointSource, PointTarget>::computeTransformation(PointCl
     std::string reason;
     converged_ = runMatcher(input_, target_, pose_, reason);
     if (!converged_) failure_ = "first match: " + reason;
+    Eigen::Vector3d detected_at = pose_;
     for (int round = 0; round < config_.max_rounds; ++round) {
+      // A rematch that moved no return within 10 m by a tenth of the margin leaves the targets as they are.
+      if (round > 0 && (pose_ - detected_at).head<2>().norm() + 10.0 * std::abs(pose_.z() - detected_at.z()) <
+                           0.1 * config_.detection.min_margin)
+        break;
+      detected_at = pose_;
       const MovedReturns target_moved = detector_.detect(target_scan_, source_scan_, pose_, covariance_);
       const MovedReturns source_moved =
           detector_.detect(source_scan_, target_scan_, inversePlanarPose(pose_), covariance_);
