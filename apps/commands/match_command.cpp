@@ -39,6 +39,8 @@ evaluation::Method matchMethod(const CommandLine& cl) {
         throw UsageError("--restore " + cl.get<std::string>("restore") + " contradicts --method " +
                          cl.get<std::string>("method"));
       method.restore = restored.restore;
+      // With --restore and no --targets: the moved targets, which the measurements favour (docs/restoration.md).
+      if (!cl.has("targets")) method.targets = evaluation::TargetSource::kMoved;
     }
   } catch (const evaluation::MethodError& e) {
     throw UsageError(std::string("--method/--restore: ") + e.what());
@@ -102,8 +104,8 @@ int runMatch(const std::vector<std::string>& args) {
       ("restore", po::value<std::string>(),
        "run scan restoration (Lee et al. 2013) on both scans first: linear|nearest|polynomial|cartesian")
       ("targets", po::value<std::string>(),
-       "restoration targets: paper (Eqs. 13-14, each scan on its own; the default with --restore) or moved "
-       "(returns the other scan saw through after a first match; removed, or restored with --restore)")
+       "restoration targets: moved (the default with --restore: returns the other scan saw through after a "
+       "first match; removed, or restored with --restore) or paper (Eqs. 13-14, each scan on its own)")
       ("json", po::bool_switch(), "print one JSON object: method x y theta converged iterations match_us "
                                   "(+ reason on failure, + restore restore_us with --restore, + targets)");
   addMatcherOptions(cl);

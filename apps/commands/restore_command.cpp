@@ -3,8 +3,11 @@
 #include <cstdio>
 #include <iostream>
 
+#include <polarscan/common/planar_pose.h>
+
 #include <polarscan/filters/scan_restoration.h>
 #include <polarscan/io/scan_pcd.h>
+#include <polarscan/robust/robust_scan_matching.h>
 
 #include "cli_options.h"
 #include "command_registry.h"
@@ -73,10 +76,14 @@ void printReport(const RestorationDiagnostics& d, const ScanGeometry& geometry) 
   }
 }
 
+/** Colour of the returns another scan saw through (--targets moved). */
+const char* const kMovedColour = "#c000c0";
+
 /** \brief The figure of the paper's Figures 3 and 13: points coloured by segment, breakpoints (x),
-  * targets (rings), restored points (red, joined to their anchors), the sensor, a 0.5 m grid. */
+  * targets (rings), moved returns (magenta, with --targets moved), restored points (red, joined to their
+  * anchors), the sensor, a 0.5 m grid. */
 void drawFigure(const std::string& path, const std::string& title, const Cloud& input, const Cloud& output,
-                const RestorationDiagnostics& d) {
+                const RestorationDiagnostics& d, const MovedReturns* moved) {
   std::vector<Eigen::Vector2d> all;
   for (const auto& p : input) all.push_back(xy(p));
   for (const auto& p : output) all.push_back(xy(p));
@@ -92,6 +99,8 @@ void drawFigure(const std::string& path, const std::string& title, const Cloud& 
     if (i < seg.segment_index.size() && seg.segment_index[i] >= 0)
       svg.dot(xy(input[i]), 2.2, categoryColour(static_cast<std::size_t>(seg.segment_index[i])));
     if (i < seg.breakpoint.size() && seg.breakpoint[i]) svg.cross(xy(input[i]), 3.5, "#000000", 1.0);
+    if (moved && i < moved->evidence.size() && moved->evidence[i] == ReturnEvidence::kMoved)
+      svg.dot(xy(input[i]), 3.2, kMovedColour);
   }
   for (std::size_t t = 0; t < d.targets.size(); ++t) {
     const auto& target = d.targets[t];
@@ -112,18 +121,23 @@ void drawFigure(const std::string& path, const std::string& title, const Cloud& 
   for (std::size_t i = 0; i < output.size() && i < d.restored.size(); ++i)
     if (d.restored[i]) svg.dot(xy(output[i]), 2.6, restored_colour);
   svg.caption(10, 16, title, 13.0);
-  svg.caption(10, 32, "dots: segments (colours)   x: breakpoints   o: targets   red: restored   grid 0.5 m", 11.0, "#444");
+  svg.caption(10, 32,
+              std::string("dots: segments (colours)   x: breakpoints   o: targets   ") +
+                  (moved ? "magenta: moved (seen through by the other scan)   " : "") + "red: restored   grid 0.5 m",
+              11.0, "#444");
   svg.save(path);
 }
 
 int runRestore(const std::vector<std::string>& args) {
   CommandLine cl("restore", "IN.pcd OUT.pcd [--interpolation linear|nearest|polynomial|cartesian] "
-                            "[--segmentation abd|distance] [--svg FIG.svg]",
+                            "[--segmentation abd|distance] [--targets paper|moved --other OTHER.pcd] [--svg FIG.svg]",
                  "Restores the parts of a scan hidden by moving obstacles (Lee, Lee & Lee 2013): segments the scan,\n"
                  "computes its curvature function, picks restoration targets (small segments, Eq. 13, and runs\n"
                  "between curvature-gradient peaks, Eq. 14) and interpolates them. Writes the restored scan (same\n"
                  "beams, NaN kept for no return) and prints the segments, targets (beam index ranges and reason)\n"
-                 "and restored runs.");
+                 "and restored runs. With --targets moved the targets are the returns that OTHER, another scan of\n"
+                 "the same place, saw through after matching it against IN (robust/moved_returns.h); runs that\n"
+                 "cannot be restored are removed (NaN), as in the robust matcher.");
   cl.positional("IN.pcd", "scan to restore (PCD, one point per beam, NaN for no return)")
       .positional("OUT.pcd", "restored scan to write");
   cl.options()
@@ -139,25 +153,61 @@ int runRestore(const std::vector<std::string>& args) {
       ("c1", po::value<double>(), "smallest target segment, fraction of the beams (default 0.035)")
       ("c2", po::value<double>(), "largest target segment, fraction of the beams (default 0.062)")
       ("gradient", po::value<double>(), "curvature-gradient threshold p [deg] (default 30)")
+      ("targets", po::value<std::string>()->default_value("paper"),
+       "paper (Eqs. 13-14, this scan alone) | moved (what --other saw through, after matching it)")
+      ("other", po::value<std::string>(), "with --targets moved: another scan of the same place (PCD)")
+      ("guess", po::value<std::string>()->default_value("0,0,0"),
+       "with --targets moved: pose of OTHER's sensor in IN's frame to match from, x,y,theta [m,m,rad]")
       ("off-grid", po::bool_switch(), "keep restored points where the interpolation puts them instead of on the "
                                       "scan's bearings (PSM needs them on the bearings)");
   if (!cl.parse(args)) return kExitOk;
 
   const std::string in_path = cl.get<std::string>("IN.pcd");
   const std::string out_path = cl.get<std::string>("OUT.pcd");
+  const std::string targets = cl.get<std::string>("targets");
+  requireChoice(targets, {"paper", "moved"}, "--targets");
+  if (targets == "moved" && !cl.has("other")) throw UsageError("--targets moved needs --other OTHER.pcd");
+  if (targets == "paper" && cl.has("other")) throw UsageError("--other is used only with --targets moved");
   const ScanFile in = loadScanFile(in_path, "IN.pcd");
   ScanRestoration<pcl::PointXYZ> filter = restorationFilter(cl, in.geometry);
   Cloud::Ptr input(new Cloud(in.cloud));
-  filter.setInputCloud(input);
   Cloud output;
-  filter.filter(output);
+  RobustScanMatching<pcl::PointXYZ, pcl::PointXYZ> robust;
+  const RestorationDiagnostics* diagnostics = &filter.getDiagnostics();
+  const MovedReturns* moved = nullptr;
+  if (targets == "moved") {
+    const ScanFile other = loadScanFile(cl.get<std::string>("other"), "--other");
+    const auto guess = parsePose(cl.get<std::string>("guess"), "--guess");
+    RobustMatchingConfig config;
+    config.handling = MovedTargetHandling::kRestore;
+    config.restoration = filter.getParameters();
+    robust.setConfig(config);
+    robust.setTargetScanGeometry(in.geometry);
+    robust.setSourceScanGeometry(other.geometry);
+    robust.setInputTarget(input);
+    robust.setInputSource(Cloud::Ptr(new Cloud(other.cloud)));
+    Cloud aligned;
+    robust.align(aligned, planarTransform(Eigen::Vector3d(guess[0], guess[1], guess[2])));
+    if (!robust.hasConverged())
+      std::printf("note: matching %s against %s did not converge (%s); targets from its last estimate\n",
+                  cl.get<std::string>("other").c_str(), in_path.c_str(), robust.getFailureMessage().c_str());
+    output = robust.getRematchCount() > 0 ? robust.getCleanedTarget() : in.cloud;
+    moved = &robust.getTargetMovedReturns();
+    diagnostics = &robust.getTargetRestoration();
+    const Eigen::Vector3d pose = planarPose(robust.getFinalTransformation());
+    std::printf("other %s at x %.4f m, y %.4f m, theta %.4f rad; moved returns %zu\n",
+                cl.get<std::string>("other").c_str(), pose.x(), pose.y(), pose.z(), moved->moved_count);
+  } else {
+    filter.setInputCloud(input);
+    filter.filter(output);
+  }
   io::saveScanPCD(out_path, output, in.geometry, cl.get<bool>("binary"));
-  printReport(filter.getDiagnostics(), in.geometry);
+  printReport(*diagnostics, in.geometry);
   if (cl.has("svg")) {
     drawFigure(cl.get<std::string>("svg"),
                in_path + ": " + cl.get<std::string>("interpolation") + " interpolation, " +
-                   cl.get<std::string>("segmentation") + " segmentation",
-               in.cloud, output, filter.getDiagnostics());
+                   cl.get<std::string>("segmentation") + " segmentation, " + targets + " targets",
+               in.cloud, output, *diagnostics, moved);
   }
   std::printf("wrote %s%s\n", out_path.c_str(), cl.has("svg") ? (" and " + cl.get<std::string>("svg")).c_str() : "");
   return kExitOk;

@@ -98,12 +98,15 @@ std::vector<Method> parseMethodList(const std::string& text) {
 }
 
 std::vector<Method> defaultMethods() {
-  std::vector<Method> methods{{MatcherKind::kPsm, std::nullopt}};
+  std::vector<Method> methods{{MatcherKind::kPsm, std::nullopt, TargetSource::kPaper},
+                              {MatcherKind::kPsm, std::nullopt, TargetSource::kMoved},
+                              {MatcherKind::kPsm, Interpolation::kLinear, TargetSource::kMoved}};
   for (Interpolation i : {Interpolation::kLinear, Interpolation::kNearest, Interpolation::kPolynomial,
                           Interpolation::kCartesian})
-    methods.push_back({MatcherKind::kPsm, i});
-  methods.push_back({MatcherKind::kIcp, std::nullopt});
-  methods.push_back({MatcherKind::kIcp, Interpolation::kLinear});
+    methods.push_back({MatcherKind::kPsm, i, TargetSource::kPaper});
+  methods.push_back({MatcherKind::kIcp, std::nullopt, TargetSource::kPaper});
+  methods.push_back({MatcherKind::kIcp, std::nullopt, TargetSource::kMoved});
+  methods.push_back({MatcherKind::kIcp, Interpolation::kLinear, TargetSource::kPaper});
   return methods;
 }
 

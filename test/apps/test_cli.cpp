@@ -538,6 +538,73 @@ TEST_F(CliTest, RestoreWritesScanWithSameBeamsAndSvg) {
   }
 }
 
+TEST_F(CliTest, RestoreMovedTargetsPutsTheWallBackBehindThePerson) {
+  // IN: the wall x = 2 m with a person at 1.2 m in front of it (bearings 0.2 +- 0.06 rad); OTHER: the same
+  // place a moment later, the person gone. The person's beams are the moved targets, restored onto the wall.
+  const std::size_t beams = 181;
+  const double increment = M_PI / 180;
+  const std::vector<double> with_person = occludedWall(beams, increment);
+  std::vector<double> wall = with_person;
+  for (std::size_t i = 0; i < beams; ++i) {
+    const double b = -M_PI / 2 + static_cast<double>(i) * increment;
+    if (std::abs(b - 0.2) < 0.06) wall[i] = 2.0 / std::cos(b);
+  }
+  writeFile(dir_ / "in.pcd", scanPcd(with_person, -M_PI / 2, increment));
+  writeFile(dir_ / "other.pcd", scanPcd(wall, -M_PI / 2, increment));
+  const CliResult r = run("restore " + path("in.pcd") + " " + path("out.pcd") + " --targets moved --other " +
+                          path("other.pcd") + " --interpolation cartesian --svg " + path("fig.svg"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("moved"), std::string::npos) << r.out;
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  polarscan::io::loadScanPCD(path("out.pcd"), cloud);
+  ASSERT_EQ(cloud.size(), beams);
+  std::size_t person = 0;
+  for (std::size_t i = 0; i < beams; ++i) {
+    if (std::isnan(with_person[i])) continue;
+    const double range = std::hypot(cloud[i].x, cloud[i].y);
+    person += with_person[i] != wall[i];
+    // Person beams go back onto the wall (Cartesian chord of a straight wall: exact up to float PCD text);
+    // every other beam keeps its measurement.
+    EXPECT_NEAR(range, wall[i], 1e-4) << "beam " << i << (with_person[i] != wall[i] ? " (person)" : "");
+  }
+  EXPECT_GE(person, 6u);
+  EXPECT_NE(readFile(dir_ / "fig.svg").find("#c000c0"), std::string::npos) << "moved returns not drawn";
+  // --targets moved needs the other scan; --other without it is a usage error.
+  EXPECT_EQ(run("restore " + path("in.pcd") + " " + path("out2.pcd") + " --targets moved").status, 2);
+  EXPECT_EQ(run("restore " + path("in.pcd") + " " + path("out2.pcd") + " --other " + path("other.pcd")).status, 2);
+  EXPECT_EQ(run("restore " + path("in.pcd") + " " + path("out2.pcd") + " --targets all").status, 2);
+  EXPECT_FALSE(fs::exists(dir_ / "out2.pcd"));
+}
+
+TEST_F(CliTest, MatchMovedTargetsOnAHallPairIsScoredAgainstTheTruth) {
+  const auto truth = simulate("sim", "--pairs 3 --seed 5 --scenes hall");
+  ASSERT_EQ(truth.size(), 4u);
+  for (std::size_t k = 1; k < truth.size(); ++k) {
+    const std::string id = truth[k][0];
+    const CliResult r = run("match " + path("sim/" + id + "_ref.pcd") + " " + path("sim/" + id + "_cur.pcd") +
+                            " --json --method psm+moved");
+    ASSERT_EQ(r.status, 0) << id << ": " << r.err << r.out;
+    const auto json = parseJson(r.out);
+    EXPECT_EQ(json.get<std::string>("targets", ""), "moved") << r.out;
+    // The evaluation's success bounds, 5 cm and 1 deg, against the simulator's truth.
+    const double dx = json.get<double>("x") - std::stod(truth[k][2]), dy = json.get<double>("y") - std::stod(truth[k][3]);
+    EXPECT_LT(std::hypot(dx, dy), 0.05) << id << ": " << r.out;
+    EXPECT_LT(std::abs(json.get<double>("theta") - std::stod(truth[k][4])), M_PI / 180) << id << ": " << r.out;
+  }
+}
+
+TEST_F(CliTest, MatchRangeAndSensorOptionsAreCheckedByName) {
+  const auto truth = simulate("sim", "--pairs 1 --seed 3 --scenes static");
+  const std::string pair = path("sim/" + truth[1][0] + "_ref.pcd") + " " + path("sim/" + truth[1][0] + "_cur.pcd");
+  for (const std::string ok : {"--max-range reference", "--max-range none", "--max-range 12.5", "--sensor utm30lx-181"})
+    EXPECT_EQ(run("match " + pair + " " + ok).status, 0) << ok;
+  for (const std::string bad : {"--max-range far", "--max-range 0.05", "--sensor lidar", "--targets some"}) {
+    const CliResult r = run("match " + pair + " " + bad);
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_NE(r.err.find(bad.substr(0, bad.find(' '))), std::string::npos) << bad << ": " << r.err;
+  }
+}
+
 TEST_F(CliTest, RestoreBadInputExitsTwo) {
   writeFile(dir_ / "in.pcd", scanPcd(occludedWall(181, M_PI / 180), -M_PI / 2, M_PI / 180));
   EXPECT_EQ(run("restore " + path("missing.pcd") + " " + path("out.pcd")).status, 2);

@@ -60,11 +60,34 @@ TEST(ParseMethodList, KeepsOrderAndRejectsEmptyOrDuplicateItems) {
   EXPECT_THROW(parseMethodList("psm,icp,psm"), MethodError);
 }
 
-TEST(DefaultMethods, AllPsmVariantsThenIcpAndIcpLinear) {
+TEST(Method, MovedTargetsParseAndPrintBack) {
+  const Method moved = parseMethod("psm+moved");
+  EXPECT_EQ(moved.matcher, MatcherKind::kPsm);
+  EXPECT_FALSE(moved.restore.has_value());
+  EXPECT_EQ(moved.targets, TargetSource::kMoved);
+  const Method restored = parseMethod("icp+cartesian+moved");
+  EXPECT_EQ(restored.matcher, MatcherKind::kIcp);
+  ASSERT_TRUE(restored.restore.has_value());
+  EXPECT_EQ(*restored.restore, Interpolation::kCartesian);
+  EXPECT_EQ(restored.targets, TargetSource::kMoved);
+  for (const char* text : {"psm+moved", "psm+linear+moved", "icp2d+polynomial+moved", "ndt2d+moved"})
+    EXPECT_EQ(toString(parseMethod(text)), text);
+  EXPECT_NE(parseMethod("psm+linear"), parseMethod("psm+linear+moved"));
+  for (const char* bad : {"psm+moved+moved", "psm+moved+linear", "+moved", "moved"}) {
+    try {
+      parseMethod(bad);
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const MethodError& e) {
+      EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(DefaultMethods, MovedTargetsThenThePapersPsmVariantsThenIcp) {
   std::vector<std::string> names;
   for (const auto& m : defaultMethods()) names.push_back(toString(m));
-  const std::vector<std::string> expected{"psm", "psm+linear", "psm+nearest", "psm+polynomial", "psm+cartesian",
-                                          "icp", "icp+linear"};
+  const std::vector<std::string> expected{"psm", "psm+moved", "psm+linear+moved", "psm+linear", "psm+nearest",
+                                          "psm+polynomial", "psm+cartesian", "icp", "icp+moved", "icp+linear"};
   EXPECT_EQ(names, expected);
 }
 

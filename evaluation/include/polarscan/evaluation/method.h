@@ -63,8 +63,8 @@ Method parseMethod(const std::string& text);
   * \throws MethodError. */
 std::vector<Method> parseMethodList(const std::string& text);
 
-/** \brief All PSM variants (psm, psm+linear, psm+nearest, psm+polynomial, psm+cartesian), then icp and
-  * icp+linear: the default of `polarscan eval`. */
+/** \brief psm, psm+moved, psm+linear+moved, the paper's PSM variants (psm+linear, psm+nearest,
+  * psm+polynomial, psm+cartesian), then icp, icp+moved and icp+linear: the default of `polarscan eval`. */
 std::vector<Method> defaultMethods();
 
 }  // namespace evaluation

@@ -108,6 +108,9 @@ class RobustScanMatching : public pcl::Registration<PointSource, PointTarget, fl
   int getRematchCount() const { return rematches_; }
   /** \brief Covariance of (x, y, theta) of the final match (the matcher's, or the fallback sigmas). */
   const Eigen::Matrix3d& getCovariance() const { return covariance_; }
+  /** \brief The restoration of each scan in the last round (kRestore only): segments, targets, runs. */
+  const RestorationDiagnostics& getSourceRestoration() const { return source_restorer_.getDiagnostics(); }
+  const RestorationDiagnostics& getTargetRestoration() const { return target_restorer_.getDiagnostics(); }
   /** \brief The scans as the last rematch saw them (moved returns removed or restored), beam layout. */
   const PointCloudSource& getCleanedSource() const { return *clean_source_; }
   const PointCloudTarget& getCleanedTarget() const { return *clean_target_; }
@@ -132,7 +135,7 @@ class RobustScanMatching : public pcl::Registration<PointSource, PointTarget, fl
                   const Eigen::Vector3d& guess, std::string& reason);
   /** \brief `scan` with `moved`'s targets removed or restored, as a cloud of one point per beam. */
   template <typename PointT>
-  void clean(const PolarScan& scan, const MovedReturns& moved, pcl::PointCloud<PointT>& out);
+  void clean(const PolarScan& scan, const MovedReturns& moved, ScanRestorer& restorer, pcl::PointCloud<PointT>& out);
   /** \brief The cloud the matcher sees: as is for PolarScanMatching, else without NaN points. */
   template <typename PointT>
   typename pcl::PointCloud<PointT>::ConstPtr matcherInput(const typename pcl::PointCloud<PointT>::ConstPtr& cloud) const;
@@ -149,7 +152,8 @@ class RobustScanMatching : public pcl::Registration<PointSource, PointTarget, fl
   PolarScan target_scan_;
   BeamTable beams_;
   MovedReturnDetector detector_;
-  ScanRestorer restorer_;
+  ScanRestorer source_restorer_;
+  ScanRestorer target_restorer_;
   MovedReturns source_moved_;
   MovedReturns target_moved_;
   typename PointCloudSource::Ptr clean_source_;

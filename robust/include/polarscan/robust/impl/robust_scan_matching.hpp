@@ -80,7 +80,7 @@ bool RobustScanMatching<PointSource, PointTarget>::runMatcher(const typename Poi
 template <typename PointSource, typename PointTarget>
 template <typename PointT>
 void RobustScanMatching<PointSource, PointTarget>::clean(const PolarScan& scan, const MovedReturns& moved,
-                                                         pcl::PointCloud<PointT>& out) {
+                                                         ScanRestorer& restorer, pcl::PointCloud<PointT>& out) {
   const std::size_t n = scan.ranges.size();
   out.clear();
   out.resize(n);
@@ -94,9 +94,9 @@ void RobustScanMatching<PointSource, PointTarget>::clean(const PolarScan& scan, 
     out[i].z = std::isfinite(x) ? 0.0f : nan;
   };
   if (config_.handling == MovedTargetHandling::kRestore) {
-    const ScanPoints& restored = restorer_.restore(scan, moved.targets);
+    const ScanPoints& restored = restorer.restore(scan, moved.targets);
     for (std::size_t i = 0; i < n; ++i) set(i, restored[i].x(), restored[i].y());
-    const RestorationDiagnostics& d = restorer_.getDiagnostics();
+    const RestorationDiagnostics& d = restorer.getDiagnostics();
     for (const RestorationTarget& t : moved.targets)  // runs the interpolation could not restore: removed
       for (std::size_t i = t.first; i <= t.last; ++i)
         if (!d.restored[i]) set(i, nan, nan);
@@ -142,7 +142,8 @@ void RobustScanMatching<PointSource, PointTarget>::computeTransformation(PointCl
       throw ScanModelError(std::string("source cloud: ") + e.what());
     }
     config_.validate(target_scan_.geometry.angle_increment);
-    restorer_.setParameters(config_.restoration);
+    source_restorer_.setParameters(config_.restoration);
+    target_restorer_.setParameters(config_.restoration);
     detector_.setParameters(config_.detection);
     std::string reason;
     converged_ = runMatcher(input_, target_, pose_, reason);
@@ -166,8 +167,8 @@ void RobustScanMatching<PointSource, PointTarget>::computeTransformation(PointCl
       if (same(target_moved, target_moved_) && same(source_moved, source_moved_)) break;  // incl. nothing moved
       target_moved_ = target_moved;
       source_moved_ = source_moved;
-      clean(target_scan_, target_moved_, *clean_target_);
-      clean(source_scan_, source_moved_, *clean_source_);
+      clean(target_scan_, target_moved_, target_restorer_, *clean_target_);
+      clean(source_scan_, source_moved_, source_restorer_, *clean_source_);
       ++rematches_;
       if (runMatcher(clean_source_, clean_target_, pose_, reason)) {
         converged_ = true;
