@@ -11,6 +11,9 @@ namespace apps {
 
 void addMatcherOptions(CommandLine& cl) {
   cl.options()
+      ("psm-settings", po::value<std::string>()->default_value("polarscan"),
+       "polarscan (robust weights, no range cap, restarts) | reference (Diosi's PSM: 10/7 m caps, fixed "
+       "weights, Eq. 4 rows, alternating orientation search)")
       ("max-range", po::value<std::string>(),
        "PSM range cap [m]: a number > 0.1, 'none' (the default: every return the sensor saw) or 'reference' "
        "(the reference implementation's 10 m LMS200 / 7 m UTM-30LX / 5.3 m URG-04LX)")
@@ -20,6 +23,9 @@ void addMatcherOptions(CommandLine& cl) {
 }
 
 void applyMatcherOptions(const CommandLine& cl, evaluation::MatcherConfig& config) {
+  const std::string settings = cl.get<std::string>("psm-settings");
+  requireChoice(settings, {"polarscan", "reference"}, "--psm-settings");
+  if (settings == "reference") config.psm = referencePsmConfig();
   if (cl.has("max-range")) {
     const std::string text = cl.get<std::string>("max-range");
     PsmPreprocessingConfig& p = config.psm.preprocessing;

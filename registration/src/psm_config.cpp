@@ -73,6 +73,17 @@ PsmConfig psmPreset(SensorModel model, bool reference_range_cap) {
   return withDefaults(config, sensorDefaults(model));
 }
 
+PsmConfig referencePsmConfig() {
+  PsmConfig c;
+  c.preprocessing.reference_range_cap = true;
+  c.matching.translation_jacobian = PsmTranslationJacobian::kBearing;
+  c.matching.orientation_refinement = PsmOrientationRefinement::kParabola;
+  c.matching.repeat_orientation_search = true;
+  c.matching.robust_scale_factor = 0.0;
+  c.matching.restart_condition = 0.0;
+  return c;
+}
+
 std::optional<SensorModel> presetModelForGeometry(const ScanGeometry& geometry) {
   for (SensorModel m : {SensorModel::kSickLms200_181, SensorModel::kSickLms200_361, SensorModel::kHokuyoUrg04lx,
                         SensorModel::kHokuyoUtm30lx}) {

@@ -150,6 +150,11 @@ struct PsmConfig {
   */
 PsmConfig psmPreset(SensorModel model, bool reference_range_cap = false);
 
+/** \brief The reference implementation's behaviour (psm-reference.md), for comparisons: its range caps,
+  * Eq. (4)'s bearing rows with parabolic orientation refinement and the alternating schedule, fixed weights
+  * (no robust re-weighting) and no restarts. Sensor-dependent fields stay "preset". */
+PsmConfig referencePsmConfig();
+
 /** \brief The sensor preset that fits a scan grid, used when none was set explicitly.
   *
   * Rule: the first of LMS200-181, LMS200-361, URG-04LX, UTM-30LX whose beam count equals the grid's and
