@@ -7,7 +7,8 @@
 namespace polarscan {
 namespace apps {
 
-/** \brief Declares the matcher options shared by `match` and `eval`: --psm-settings, --max-range, --sensor. */
+/** \brief Declares the matcher options shared by `match` and `eval`: --psm-settings, --psm-robust-scale,
+  * --psm-restart-condition, --psm-repeat-orientation, --max-range, --sensor. */
 void addMatcherOptions(CommandLine& cl);
 
 /** \brief Writes the options of addMatcherOptions into `config`. \throws UsageError naming the option. */

@@ -14,6 +14,7 @@ figs=docs/figures
 mkdir -p "$out" "$figs"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
+run() { echo "+ $*" >&2; "$@"; }
 # Methods: PSM alone, the robust pipeline (+moved: cross-scan detection, removal or restoration), the paper's
 # size/gradient targets (psm+INTERP), and PCL's ICP alone, after the moved targets and after the paper's.
 all_methods=psm,psm+moved,psm+linear+moved,psm+cartesian+moved,psm+linear,psm+nearest,psm+polynomial,psm+cartesian,icp,icp+moved,icp+linear,icp2d,ndt2d
@@ -30,6 +31,17 @@ for sensor in utm30lx-181 utm30lx; do
       >"$out/simulated-$beams-seed$seed.txt"
     run "$bin" eval --pairs "$work/sim$beams-$seed" --methods psm,psm+moved --psm-settings reference \
       >"$out/simulated-$beams-seed$seed-reference-psm.txt"
+  done
+done
+# What each PSM change of issue 7 is worth: the default with one change undone at a time, on the 181-beam sets.
+: >"$out/psm-ablation-181.txt"
+for variant in "default:" "no restarts:--psm-restart-condition 0" "fixed weights (reference):--psm-robust-scale 0" \
+  "orientation search every other iteration (reference):--psm-repeat-orientation 1" \
+  "reference range cap:--max-range reference" "reference settings (all of the above):--psm-settings reference"; do
+  for seed in 1 2; do
+    echo "## seed $seed, ${variant%%:*}" >>"$out/psm-ablation-181.txt"
+    # shellcheck disable=SC2086  # the options are words
+    run "$bin" eval --pairs "$work/sim181-$seed" --methods psm,psm+moved ${variant#*:} | grep -E "^psm" >>"$out/psm-ablation-181.txt"
   done
 done
 # the paper's targets with c1 from Appendix A's consistent formula (2.510 deg: 0.0139) instead of the published 0.035

@@ -5,3 +5,6 @@ polarscan_add_test(test_evaluation_runner SOURCES test_method_runner.cpp
 if(TARGET polarscan::evaluation_datasets)
   polarscan_add_test(test_evaluation_datasets SOURCES test_datasets.cpp DEPENDS polarscan::evaluation_datasets)
 endif()
+# The README's claims on a seeded simulated set (runs PSM, the robust pipeline and PCL's ICP on 120 pairs).
+polarscan_add_test(test_evaluation_system_claims SOURCES test_system_claims.cpp
+  DEPENDS polarscan::evaluation polarscan::simulation)

@@ -6,6 +6,7 @@
 #include <polarscan/common/scan_cloud.h>
 #include <polarscan/filters/scan_restoration.h>
 #include <polarscan/registration/polar_scan_matching.h>
+#include <polarscan/robust/robust_scan_matching.h>
 #include <polarscan/simulation/ray_caster.h>
 
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
@@ -35,7 +36,16 @@ int main() {
   std::cout << "converged " << psm->hasConverged() << "\n" << psm->getFinalTransformation() << "\n";
   // --- the README example ends here ---
 
-  const Eigen::Matrix4f t = psm->getFinalTransformation();
-  const bool ok = psm->hasConverged() && std::abs(t(0, 3) - 0.2f) < 0.01f && std::abs(t(1, 3)) < 0.01f;
+  // --- the README's robust example starts here ---
+  pcl::Registration<pcl::PointXYZ, pcl::PointXYZ>::Ptr robust(
+      new polarscan::RobustScanMatching<pcl::PointXYZ, pcl::PointXYZ>);  // PSM inside; setMatcher(icp) for ICP
+  robust->setInputTarget(reference);  // raw scans: it finds what moved between them
+  robust->setInputSource(current);
+  robust->align(aligned);
+  // --- the README's robust example ends here ---
+
+  const Eigen::Matrix4f t = psm->getFinalTransformation(), r = robust->getFinalTransformation();
+  const bool ok = psm->hasConverged() && std::abs(t(0, 3) - 0.2f) < 0.01f && std::abs(t(1, 3)) < 0.01f &&
+                  robust->hasConverged() && std::abs(r(0, 3) - 0.2f) < 0.01f && std::abs(r(1, 3)) < 0.01f;
   return ok ? 0 : 1;
 }
