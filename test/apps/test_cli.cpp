@@ -21,6 +21,8 @@
 
 #include <polarscan/io/scan_pcd.h>
 
+#include "../shared_data.h"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -409,7 +411,7 @@ TEST_F(CliTest, ConvertPcdAsciiBinaryRoundTripIsExact) {
 
 TEST_F(CliTest, ConvertBagWritesOnePcdPerLaserScan) {
   const fs::path bag = fs::path(POLARSCAN_SHARED_DATA_DIR) / "leg_tracker_people" / "demo_stationary_simple_environment.bag";
-  if (!fs::exists(bag)) GTEST_SKIP() << "shared data absent: " << bag;
+  POLARSCAN_REQUIRE_SHARED_FILE(bag);
   const CliResult r = run("convert --bag " + bag.string() + " --topic /scan --limit 3 --out " + path("out"));
   if (r.status == 2 && r.err.find("cannot read ROS bags") != std::string::npos)
     GTEST_SKIP() << "this build has no ROS bag support";

@@ -11,6 +11,8 @@
 #include <polarscan/io/scan_pcd.h>
 #include <polarscan/simulation/truth_table.h>
 
+#include "../shared_data.h"
+
 namespace polarscan {
 namespace evaluation {
 namespace {
@@ -193,7 +195,7 @@ namespace {
 TEST(LoadStationaryBagPairs, EveryScanAgainstTheFirst) {
   const std::string bag = std::string(POLARSCAN_SHARED_DATA_DIR) +
                           "/leg_tracker_people/demo_stationary_simple_environment.bag";
-  if (!std::filesystem::exists(bag)) GTEST_SKIP() << "shared data absent: " << bag;
+  POLARSCAN_REQUIRE_SHARED_FILE(bag);
   LoadStats stats;
   const auto pairs = loadStationaryBagPairs(bag, "/scan", 5, &stats);
   ASSERT_EQ(pairs.size(), 5u);

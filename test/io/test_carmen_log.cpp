@@ -11,6 +11,7 @@
 #include <polarscan/io/carmen_log.h>
 #include <polarscan/io/keyframes.h>
 
+#include "../shared_data.h"
 #include "io_test_util.h"
 
 using namespace polarscan;
@@ -321,7 +322,7 @@ TEST(CarmenLog, WriterRoundTrip) {
 
 TEST(CarmenLogSharedData, FullLogsMatchTheDataReadme) {
   const std::string mit = polarscan_io_test::sharedData("mit-csail/mit-csail_FLASER.clf");
-  if (mit.empty()) GTEST_SKIP() << "shared data ../shared/data absent";
+  if (mit.empty()) POLARSCAN_REQUIRE_SHARED_FILE("../shared/data/mit-csail/mit-csail_FLASER.clf");
   EXPECT_EQ(readAll(mit).size(), 1988u);
 
   struct Log {
@@ -351,7 +352,7 @@ TEST(CarmenLogSharedData, FullLogsMatchTheDataReadme) {
 
 TEST(CarmenLogSharedData, ReadsGmappingGfsLaserReadings) {
   const std::string gfs = polarscan_io_test::sharedData("mit-csail/csail.corrected.gfs");
-  if (gfs.empty()) GTEST_SKIP() << "shared data ../shared/data absent";
+  if (gfs.empty()) POLARSCAN_REQUIRE_SHARED_FILE("../shared/data/mit-csail/csail.corrected.gfs");
   std::size_t readings = 0, odom = 0;
   io::CarmenLogReader reader(gfs);
   for (io::CarmenRecord r; reader.next(r);) {

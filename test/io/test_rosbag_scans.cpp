@@ -4,6 +4,7 @@
 
 #include <polarscan/io/rosbag_scans.h>
 
+#include "../shared_data.h"
 #include "io_test_util.h"
 
 using namespace polarscan;
@@ -14,7 +15,7 @@ std::string demoBag() { return polarscan_io_test::sharedData("leg_tracker_people
 
 TEST(RosbagScans, StreamsTheLaserScansOfATopic) {
   const std::string bag = demoBag();
-  if (bag.empty()) GTEST_SKIP() << "shared data ../shared/data/leg_tracker_people absent";
+  if (bag.empty()) POLARSCAN_REQUIRE_SHARED_FILE("../shared/data/leg_tracker_people/demo_stationary_simple_environment.bag");
   EXPECT_EQ(io::laserScanTopics(bag), std::vector<std::string>{"/scan"});
   io::RosbagScanReader reader(bag, "/scan");
   EXPECT_EQ(reader.size(), 1265u);
@@ -44,7 +45,7 @@ TEST(RosbagScans, StreamsTheLaserScansOfATopic) {
 
 TEST(RosbagScans, MissingTopicListsTheLaserScanTopics) {
   const std::string bag = demoBag();
-  if (bag.empty()) GTEST_SKIP() << "shared data ../shared/data/leg_tracker_people absent";
+  if (bag.empty()) POLARSCAN_REQUIRE_SHARED_FILE("../shared/data/leg_tracker_people/demo_stationary_simple_environment.bag");
   try {
     io::RosbagScanReader reader(bag, "/front_scan");
     FAIL() << "expected FormatError";
