@@ -23,6 +23,9 @@ void addMatcherOptions(CommandLine& cl) {
       ("psm-repeat-orientation", po::value<bool>(),
        "PSM repeats the whole-beam orientation search every other iteration (the reference's schedule); "
        "default false")
+      ("max-motion", po::value<std::string>(),
+       "PSM motion prior M,R: a match ending more than M metres or R radians from its guess fails and the "
+       "guess stands (default: no bound)")
       ("max-range", po::value<std::string>(),
        "PSM range cap [m]: a number > 0.1, 'none' (the default: every return the sensor saw) or 'reference' "
        "(the reference implementation's 10 m LMS200 / 7 m UTM-30LX / 5.3 m URG-04LX)")
@@ -39,6 +42,16 @@ void applyMatcherOptions(const CommandLine& cl, evaluation::MatcherConfig& confi
   if (cl.has("psm-robust-scale")) m.robust_scale_factor = cl.get<double>("psm-robust-scale");
   if (cl.has("psm-restart-condition")) m.restart_condition = cl.get<double>("psm-restart-condition");
   if (cl.has("psm-repeat-orientation")) m.repeat_orientation_search = cl.get<bool>("psm-repeat-orientation");
+  if (cl.has("max-motion")) {
+    const std::vector<std::string> parts = splitList(cl.get<std::string>("max-motion"));
+    try {
+      if (parts.size() != 2) throw std::invalid_argument("two values");
+      m.max_motion_translation = std::stod(parts[0]);
+      m.max_motion_rotation = std::stod(parts[1]);
+    } catch (const std::exception&) {
+      throw UsageError("--max-motion '" + cl.get<std::string>("max-motion") + "': expected M,R (metres, radians)");
+    }
+  }
   if (cl.has("max-range")) {
     const std::string text = cl.get<std::string>("max-range");
     PsmPreprocessingConfig& p = config.psm.preprocessing;

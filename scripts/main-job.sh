@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # The README's main job: the MIT CSAIL scans bundled in data/ (60 FLASER scans and the 31 ground-truth
-# relations among them, Kuemmerle et al. 2009) are matched with PSM, PSM after scan restoration (linear
-# interpolation) and PCL's ICP, each from the odometry guess; every match is printed beside the
-# ground-truth relation, then each method's summary (Kuemmerle's relation metric).
+# relations among them, Kuemmerle et al. 2009) are matched with PSM, the robust pipeline (psm+moved), PSM
+# after the paper's scan restoration (linear interpolation) and PCL's ICP, each from the odometry guess;
+# every match is printed beside the ground-truth relation, then each method's summary (Kuemmerle's
+# relation metric).
 #
-# usage: scripts/main-job.sh [METHODS]   (default psm,psm+linear,icp; build first: scripts/build.sh)
+# usage: scripts/main-job.sh [METHODS]   (default psm,psm+moved,psm+linear,icp; build first: scripts/build.sh)
 # The binary is build/apps/polarscan, or $POLARSCAN if set.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin="${POLARSCAN:-build/apps/polarscan}"
-methods="${1:-psm,psm+linear,icp}"
+methods="${1:-psm,psm+moved,psm+linear,icp}"
 log=data/mit-csail/mit-csail_extract.clf
 relations=data/mit-csail/mit-csail_extract.relations
 if [ ! -x "$bin" ]; then

@@ -138,6 +138,14 @@ PsmResult PolarScanMatcher::match(const PolarScan& current, const Eigen::Vector3
        << " times as much as the other (< singular_ratio " << m.singular_ratio << "), e.g. a featureless corridor";
     return fail(PsmFailure::kSingularTranslation, os.str());
   }
+  const double moved = (result.pose.head<2>() - guess.head<2>()).norm();
+  const double turned = std::abs(wrapAngle(result.pose.z() - guess.z()));
+  if (moved > m.max_motion_translation || turned > m.max_motion_rotation) {
+    std::ostringstream os;
+    os << "the match moved " << moved << " m and " << turned << " rad from the guess, beyond the motion bound ("
+       << m.max_motion_translation << " m, " << m.max_motion_rotation << " rad)";
+    return fail(PsmFailure::kOutsideMotionBound, os.str());
+  }
   if (!run.stopped && m.failure_after_max_iterations) {
     std::ostringstream os;
     os << "the stop rule did not hold within " << m.max_iterations << " iterations";

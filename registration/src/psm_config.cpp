@@ -113,6 +113,8 @@ void validatePsmConfig(const PsmConfig& config) {
           m.robust_scale_factor);
   require(m.robust_scale_floor > 0.0 && std::isfinite(m.robust_scale_floor), "robust_scale_floor", "> 0 m",
           m.robust_scale_floor);
+  require(m.max_motion_translation > 0.0, "max_motion_translation", "> 0 m", m.max_motion_translation);
+  require(m.max_motion_rotation > 0.0, "max_motion_rotation", "> 0 rad", m.max_motion_rotation);
   require(m.restart_condition >= 0.0 && m.restart_condition < 1.0, "restart_condition", "[0, 1)", m.restart_condition);
   require(m.restart_distance > 0.0 && std::isfinite(m.restart_distance), "restart_distance", "> 0 m", m.restart_distance);
   require(m.min_valid_points >= 3, "min_valid_points", ">= 3", static_cast<double>(m.min_valid_points));

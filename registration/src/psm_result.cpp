@@ -11,6 +11,7 @@ const char* psmFailureName(PsmFailure failure) {
     case PsmFailure::kNoOrientationOverlap: return "no-orientation-overlap";
     case PsmFailure::kDiverged: return "diverged";
     case PsmFailure::kMaxIterations: return "max-iterations";
+    case PsmFailure::kOutsideMotionBound: return "outside-motion-bound";
   }
   return "unknown";
 }

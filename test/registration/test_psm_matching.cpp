@@ -300,6 +300,32 @@ TEST(PsmFailures, MaxIterationsIsAFailureOnlyWhenAskedFor) {
 
 // --- covariance -----------------------------------------------------------------------------------
 
+TEST(PsmFailures, MotionBoundFailsAMatchThatEndsFartherFromTheGuess) {
+  // The true motion is 0.36 m / 5 deg from the zero guess: within a 0.5 m / 0.2 rad bound the match stands,
+  // beyond a 0.3 m bound it fails (a caller then keeps its guess, as the evaluation does).
+  const simulation::RangeSensor sensor;
+  Psm psm;
+  psm.setInputTarget(scanCloud(room(), {0, 0, 0}, sensor));
+  psm.setInputSource(scanCloud(room(), {0.3, 0.2, deg(5)}, sensor));
+  Cloud out;
+  psm.setMotionBound(0.5, 0.2);
+  psm.align(out);
+  ASSERT_TRUE(psm.hasConverged()) << psm.getFailureMessage();
+  EXPECT_NEAR(psm.getResult().pose.x(), 0.3, 0.01);
+  psm.setMotionBound(0.3, 0.2);
+  psm.align(out);
+  EXPECT_FALSE(psm.hasConverged());
+  EXPECT_EQ(psm.getFailureReason(), PsmFailure::kOutsideMotionBound);
+  EXPECT_NE(psm.getFailureMessage().find("motion bound"), std::string::npos) << psm.getFailureMessage();
+  psm.setMotionBound(0.5, deg(4));  // the rotation alone is beyond it
+  psm.align(out);
+  EXPECT_EQ(psm.getFailureReason(), PsmFailure::kOutsideMotionBound);
+  psm.setMotionBound(-1.0, 0.2);
+  psm.align(out);
+  EXPECT_EQ(psm.getFailureReason(), PsmFailure::kInvalidInput);
+  EXPECT_NE(psm.getFailureMessage().find("max_motion_translation"), std::string::npos) << psm.getFailureMessage();
+}
+
 TEST(PsmCovarianceEstimate, CorridorShowsItsWeakAxis) {
   MatchSetup setup;
   setup.noise = 0.01;

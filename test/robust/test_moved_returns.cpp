@@ -131,7 +131,9 @@ TEST(MovedReturns, ADoorThatOpensIsATargetInBothScans) {
   std::size_t taken = 0;
   for (std::size_t i : closed_leaf) {
     taken += ref_targets.count(i);
-    if (ref_moved.evidence[i] == ReturnEvidence::kMoved) EXPECT_TRUE(ref_targets.count(i)) << "closed-leaf beam " << i;
+    if (ref_moved.evidence[i] == ReturnEvidence::kMoved) {
+      EXPECT_TRUE(ref_targets.count(i)) << "closed-leaf beam " << i;
+    }
   }
   EXPECT_GE(taken, closed_leaf.size() / 2) << "of " << closed_leaf.size() << " closed-leaf beams";
   // No target strays from the leaf: the wall on both sides of the doorway stays.

@@ -145,6 +145,14 @@ class PolarScanMatching : public pcl::Registration<PointSource, PointTarget, flo
   /** \brief Eigenvalue ratio under which the translation is singular; default 0.01; [0, 1). */
   void setSingularRatio(double ratio) { config_.matching.singular_ratio = ratio; }
   double getSingularRatio() const { return config_.matching.singular_ratio; }
+  /** \brief Motion prior: farthest a match may end from its guess [m], [rad]; default +infinity (none);
+    * > 0. Beyond it the match fails (kOutsideMotionBound) and the guess stands. */
+  void setMotionBound(double metres, double radians) {
+    config_.matching.max_motion_translation = metres;
+    config_.matching.max_motion_rotation = radians;
+  }
+  double getMotionBoundTranslation() const { return config_.matching.max_motion_translation; }
+  double getMotionBoundRotation() const { return config_.matching.max_motion_rotation; }
   /** \brief Whether reaching the iteration limit is a failure (kMaxIterations); default false. */
   void setFailureAfterMaxIterations(bool fail) { config_.matching.failure_after_max_iterations = fail; }
   bool getFailureAfterMaxIterations() const { return config_.matching.failure_after_max_iterations; }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <optional>
 
 #include <polarscan/common/scan_geometry.h>
@@ -83,6 +84,12 @@ struct PsmMatchingConfig {
     * along corridors: simulated corridor pairs 22.5 % -> 85 % with robust weights, docs/evaluation.md).
     * kBearing rows always alternate (they carry no rotation). */
   bool repeat_orientation_search = false;
+  /** \brief Motion prior: a match that ends more than this from its guess fails (kOutsideMotionBound), so
+    * the caller keeps its guess (odometry) [m]; default +infinity (no bound); range > 0. Set it to what the
+    * robot can move between two scans plus the guess's error, e.g. 0.5 m for 10 Hz laser odometry. */
+  double max_motion_translation = std::numeric_limits<double>::infinity();
+  /** \brief The same for the rotation [rad]; default +infinity; range > 0. */
+  double max_motion_rotation = std::numeric_limits<double>::infinity();
   /** \brief A converged match whose translation condition (smallest / largest eigenvalue of its
     * information) is below this is rerun from +-restart_distance along its least constrained direction,
     * and the run on which most bearings agree is kept (protection against the neighbouring minima of

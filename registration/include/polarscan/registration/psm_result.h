@@ -16,6 +16,7 @@ enum class PsmFailure {
   kNoOrientationOverlap,  ///< no shift of the orientation search has min_valid_points common bearings
   kDiverged,              ///< fewer than min_valid_points bearings agree within max_error, or a step exceeded it
   kMaxIterations,         ///< the stop rule did not hold within max_iterations (only with failure_after_max_iterations)
+  kOutsideMotionBound,    ///< the match ended farther from the guess than max_motion_translation / _rotation
 };
 
 /** \brief Short name of a failure ("none", "invalid-input", ...), stable for logs and JSON. */
