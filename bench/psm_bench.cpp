@@ -21,6 +21,8 @@
 #include <polarscan/registration/polar_scan_matching.h>
 #include <polarscan/simulation/ray_caster.h>
 
+#include "median_reporter.h"
+
 namespace {
 
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
@@ -126,28 +128,19 @@ BENCHMARK(BM_PsmCachedTarget)->Arg(181)->Arg(1081)->Unit(benchmark::kMicrosecond
 BENCHMARK(BM_Icp)->Arg(181)->Arg(1081)->Unit(benchmark::kMicrosecond)->Repetitions(5);
 
 /** Console output plus a summary of the medians and the ICP / PSM ratios. */
-class SummaryReporter : public benchmark::ConsoleReporter {
+class SummaryReporter : public polarscan::bench::MedianReporter {
  public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs)
-      if (run.run_type == Run::RT_Aggregate && run.aggregate_name == "median")
-        median_us_[run.run_name.function_name + "/" + run.run_name.args] = run.GetAdjustedCPUTime();
-    ConsoleReporter::ReportRuns(runs);
-  }
   void Finalize() override {
     ConsoleReporter::Finalize();
     std::cout << "\nSummary (median CPU time per match, new target every match unless cached):\n";
     for (const char* beams : {"181", "1081"}) {
-      const double psm = median_us_["BM_Psm/" + std::string(beams)];
-      const double cached = median_us_["BM_PsmCachedTarget/" + std::string(beams)];
-      const double icp = median_us_["BM_Icp/" + std::string(beams)];
+      const double psm = median("BM_Psm/" + std::string(beams));
+      const double cached = median("BM_PsmCachedTarget/" + std::string(beams));
+      const double icp = median("BM_Icp/" + std::string(beams));
       std::cout << "  " << beams << " beams: PSM " << psm << " us (cached target " << cached << " us), ICP " << icp
                 << " us, ICP/PSM = " << (psm > 0 ? icp / psm : 0.0) << "x\n";
     }
   }
-
- private:
-  std::map<std::string, double> median_us_;
 };
 
 }  // namespace

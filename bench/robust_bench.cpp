@@ -24,6 +24,8 @@
 #include <polarscan/robust/robust_scan_matching.h>
 #include <polarscan/simulation/pair_generator.h>
 
+#include "median_reporter.h"
+
 namespace {
 
 using namespace polarscan;
@@ -144,22 +146,16 @@ BENCHMARK(BM_DetectAndRestoreOneScan)->Arg(181)->Arg(1081)->Unit(benchmark::kMic
 BENCHMARK(BM_Icp)->Arg(181)->Arg(1081)->Unit(benchmark::kMicrosecond)->Repetitions(5);
 
 /** Console output plus the medians and the ratios of this run. */
-class SummaryReporter : public benchmark::ConsoleReporter {
+class SummaryReporter : public polarscan::bench::MedianReporter {
  public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs)
-      if (run.run_type == Run::RT_Aggregate && run.aggregate_name == "median")
-        median_us_[run.run_name.function_name + "/" + run.run_name.args] = run.GetAdjustedCPUTime();
-    ConsoleReporter::ReportRuns(runs);
-  }
   void Finalize() override {
     ConsoleReporter::Finalize();
     std::cout << "\nSummary (median CPU time per pair, 20 dynamic simulated pairs, zero guess):\n";
     for (const std::string beams : {"181", "1081"}) {
-      const double psm = median_us_["BM_Psm/" + beams], robust = median_us_["BM_RobustPipeline/" + beams];
-      const double restore = median_us_["BM_RobustPipelineRestore/" + beams];
-      const double one = median_us_["BM_DetectAndRestoreOneScan/" + beams], icp = median_us_["BM_Icp/" + beams];
-      const double detect = median_us_["BM_DetectOneScan/" + beams];
+      const double psm = median("BM_Psm/" + beams), robust = median("BM_RobustPipeline/" + beams);
+      const double restore = median("BM_RobustPipelineRestore/" + beams);
+      const double one = median("BM_DetectAndRestoreOneScan/" + beams), icp = median("BM_Icp/" + beams);
+      const double detect = median("BM_DetectOneScan/" + beams);
       std::cout << "  " << beams << " beams: PSM " << psm << " us, pipeline (remove) " << robust << " us = "
                 << robust / psm << "x PSM, pipeline (restore) " << restore << " us = " << restore / psm
                 << "x PSM; detect one scan " << detect << " us = " << 100.0 * detect / psm
@@ -167,9 +163,6 @@ class SummaryReporter : public benchmark::ConsoleReporter {
                 << " % of PSM; ICP " << icp << " us = " << icp / robust << "x the pipeline\n";
     }
   }
-
- private:
-  std::map<std::string, double> median_us_;
 };
 
 }  // namespace
