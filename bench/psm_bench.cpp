@@ -22,6 +22,7 @@
 #include <polarscan/simulation/ray_caster.h>
 
 #include "median_reporter.h"
+#include "pair_clouds.h"
 
 namespace {
 
@@ -40,10 +41,7 @@ sim::Scene benchRoom() {
   return s;
 }
 
-struct Pair {
-  Cloud::Ptr target, source;              // one point per beam, NaN for no return (PSM)
-  Cloud::Ptr dense_target, dense_source;  // NaN removed (ICP)
-};
+using Pair = polarscan::bench::PairClouds;
 
 std::vector<Pair> makePairs(SensorModel model) {
   const sim::RangeSensor sensor = sim::RangeSensor::fromModel(model, 0.01);
@@ -53,17 +51,8 @@ std::vector<Pair> makePairs(SensorModel model) {
   const double d = M_PI / 180;
   for (const sim::Pose2& p : {sim::Pose2{0.3, 0.2, 5 * d}, sim::Pose2{-0.2, 0.25, -3 * d}, sim::Pose2{0.35, -0.1, 8 * d},
                               sim::Pose2{0.1, -0.3, -6 * d}}) {
-    Pair pair;
-    pair.target.reset(new Cloud);
-    pair.source.reset(new Cloud);
-    pair.dense_target.reset(new Cloud);
-    pair.dense_source.reset(new Cloud);
-    polarscan::fromPolarScan(sim::castScan(scene, {0, 0, 0}, sensor, &rng), *pair.target);
-    polarscan::fromPolarScan(sim::castScan(scene, p, sensor, &rng), *pair.source);
-    pcl::Indices kept;
-    pcl::removeNaNFromPointCloud(*pair.target, *pair.dense_target, kept);
-    pcl::removeNaNFromPointCloud(*pair.source, *pair.dense_source, kept);
-    pairs.push_back(pair);
+    const polarscan::PolarScan reference = sim::castScan(scene, {0, 0, 0}, sensor, &rng);
+    pairs.push_back(polarscan::bench::pairClouds(reference, sim::castScan(scene, p, sensor, &rng)));
   }
   return pairs;
 }

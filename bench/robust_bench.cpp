@@ -25,6 +25,7 @@
 #include <polarscan/simulation/pair_generator.h>
 
 #include "median_reporter.h"
+#include "pair_clouds.h"
 
 namespace {
 
@@ -32,11 +33,7 @@ using namespace polarscan;
 using Point = pcl::PointXYZ;
 using Cloud = pcl::PointCloud<Point>;
 
-struct Pair {
-  PolarScan reference, current;
-  Cloud::Ptr target, source;              // one point per beam, NaN for no return
-  Cloud::Ptr dense_target, dense_source;  // NaN removed (ICP)
-};
+using Pair = bench::PairClouds;
 
 std::vector<Pair> makePairs(int beams) {
   simulation::PairGeneratorConfig config;
@@ -47,13 +44,7 @@ std::vector<Pair> makePairs(int beams) {
   std::vector<Pair> pairs;
   for (std::size_t i = 0; i < 20; ++i) {
     const simulation::ScanPair sp = generator.generate(i);
-    Pair p{sp.reference, sp.current, Cloud::Ptr(new Cloud), Cloud::Ptr(new Cloud), Cloud::Ptr(new Cloud), Cloud::Ptr(new Cloud)};
-    fromPolarScan(sp.reference, *p.target);
-    fromPolarScan(sp.current, *p.source);
-    pcl::Indices kept;
-    pcl::removeNaNFromPointCloud(*p.target, *p.dense_target, kept);
-    pcl::removeNaNFromPointCloud(*p.source, *p.dense_source, kept);
-    pairs.push_back(p);
+    pairs.push_back(bench::pairClouds(sp.reference, sp.current));
   }
   return pairs;
 }

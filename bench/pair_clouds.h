@@ -1,0 +1,31 @@
+#pragma once
+// A scan pair as the benchmarked matchers take it: the beam layout with NaN (PSM, the robust pipeline) and
+// the NaN-free clouds (PCL's ICP, whose asserts abort on NaN).
+
+#include <pcl/filters/filter.h>
+#include <pcl/point_types.h>
+
+#include <polarscan/common/scan_cloud.h>
+
+namespace polarscan {
+namespace bench {
+
+using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+
+struct PairClouds {
+  Cloud::Ptr target, source;              ///< one point per beam, NaN for no return
+  Cloud::Ptr dense_target, dense_source;  ///< NaN removed
+};
+
+inline PairClouds pairClouds(const PolarScan& reference, const PolarScan& current) {
+  PairClouds p{Cloud::Ptr(new Cloud), Cloud::Ptr(new Cloud), Cloud::Ptr(new Cloud), Cloud::Ptr(new Cloud)};
+  fromPolarScan(reference, *p.target);
+  fromPolarScan(current, *p.source);
+  pcl::Indices kept;
+  pcl::removeNaNFromPointCloud(*p.target, *p.dense_target, kept);
+  pcl::removeNaNFromPointCloud(*p.source, *p.dense_source, kept);
+  return p;
+}
+
+}  // namespace bench
+}  // namespace polarscan
