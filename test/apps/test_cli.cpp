@@ -281,15 +281,21 @@ TEST_F(CliTest, MatchWithRestoreReportsRestoration) {
   const auto truth = simulate("sim", "--pairs 1 --seed 2 --scenes corridor");
   ASSERT_EQ(truth.size(), 2u);
   const std::string id = truth[1][0];
-  for (const std::string interpolation : {"linear", "nearest", "polynomial", "cartesian"}) {
-    const CliResult r = run("match " + path("sim/" + id + "_ref.pcd") + " " + path("sim/" + id + "_cur.pcd") +
-                            " --json --restore " + interpolation);
-    EXPECT_LE(r.status, 1) << r.err;
-    const auto json = parseJson(r.out);
-    EXPECT_EQ(json.get<std::string>("restore", ""), interpolation) << r.out;
-    EXPECT_GE(json.get<double>("restore_us", -1.0), 0.0) << r.out;
-    EXPECT_EQ(json.count("reason"), r.status == 1 ? 1u : 0u) << r.out;
-  }
+  const double x = std::stod(truth[1][2]), y = std::stod(truth[1][3]), theta = std::stod(truth[1][4]);
+  for (const std::string targets : {"paper", "moved"})
+    for (const std::string interpolation : {"linear", "nearest", "polynomial", "cartesian"}) {
+      const CliResult r = run("match " + path("sim/" + id + "_ref.pcd") + " " + path("sim/" + id + "_cur.pcd") +
+                              " --json --restore " + interpolation + " --targets " + targets);
+      ASSERT_EQ(r.status, 0) << targets << " " << interpolation << ": " << r.err << r.out;
+      const auto json = parseJson(r.out);
+      EXPECT_EQ(json.get<std::string>("restore", ""), interpolation) << r.out;
+      EXPECT_EQ(json.get<std::string>("targets", ""), targets) << r.out;
+      EXPECT_GE(json.get<double>("restore_us", -1.0), 0.0) << r.out;
+      EXPECT_EQ(json.count("reason"), 0u) << r.out;
+      // Scored against the simulator's truth with the evaluation's success bounds, 5 cm and 1 deg.
+      EXPECT_LT(std::hypot(json.get<double>("x") - x, json.get<double>("y") - y), 0.05) << r.out;
+      EXPECT_LT(std::abs(json.get<double>("theta") - theta), M_PI / 180) << r.out;
+    }
 }
 
 // --- simulate --------------------------------------------------------------------------------------

@@ -8,6 +8,7 @@
 
 #include <polarscan/common/scan_cloud.h>
 #include <polarscan/evaluation/datasets.h>
+#include <polarscan/evaluation/evaluate.h>
 #include <polarscan/io/scan_pcd.h>
 #include <polarscan/simulation/truth_table.h>
 
@@ -146,7 +147,8 @@ const std::string kData = POLARSCAN_DATA_DIR;
 TEST(LoadRelationPairs, MitCsailExtract) {
   const std::string log = kData + "/mit-csail/mit-csail_extract.clf";
   const std::string rel = kData + "/mit-csail/mit-csail_extract.relations";
-  if (!std::filesystem::exists(log) || !std::filesystem::exists(rel)) GTEST_SKIP() << "no extract in " << kData;
+  // The repository's own data: missing is a failure, never a skip.
+  ASSERT_TRUE(std::filesystem::exists(log) && std::filesystem::exists(rel)) << "no extract in " << kData;
   LoadStats stats;
   const auto pairs = loadRelationPairs(log, rel, 2.0, 0, &stats);
   EXPECT_EQ(stats.candidates, io::readRelations(rel).size());
@@ -161,9 +163,29 @@ TEST(LoadRelationPairs, MitCsailExtract) {
   EXPECT_LT(median(guess_errors), 0.1);
 }
 
+TEST(LoadRelationPairs, OnTheBundledMitCsailExtractPsmAndThePipelineBeatOdometry) {
+  // A floor on real data in the repository: matching must improve on the odometry guess it starts from,
+  // in translation and in rotation (Kuemmerle's metric: a failed match scores its guess).
+  const auto pairs = loadRelationPairs(kData + "/mit-csail/mit-csail_extract.clf",
+                                       kData + "/mit-csail/mit-csail_extract.relations");
+  ASSERT_EQ(pairs.size(), 31u);
+  EvaluationOptions options;
+  options.include_guess_row = true;
+  const auto results = evaluateMethods(pairs, {parseMethod("psm"), parseMethod("psm+moved")}, options);
+  const auto summaries = summarizeByMethod(results, false);
+  ASSERT_EQ(summaries.size(), 3u);
+  const Summary& odometry = summaries[0];
+  ASSERT_EQ(odometry.method, "odometry");
+  for (std::size_t k = 1; k < summaries.size(); ++k) {
+    EXPECT_EQ(summaries[k].converged, summaries[k].pairs) << summaries[k].method;
+    EXPECT_LT(summaries[k].mean_translation, odometry.mean_translation) << summaries[k].method;
+    EXPECT_LT(summaries[k].mean_rotation, odometry.mean_rotation) << summaries[k].method;
+  }
+}
+
 TEST(LoadKeyframePairs, CsailCorrectedExtract) {
   const std::string log = kData + "/radish-corrected/csail-corrected_extract.log.gz";
-  if (!std::filesystem::exists(log)) GTEST_SKIP() << "no extract " << log;
+  ASSERT_TRUE(std::filesystem::exists(log)) << "no extract " << log;
   std::size_t keyframes = 0;
   io::CarmenLogReader reader(log);
   io::CarmenRecord r;

@@ -111,7 +111,8 @@ class RobustScanMatching : public pcl::Registration<PointSource, PointTarget, fl
   /** \brief The restoration of each scan in the last round (kRestore only): segments, targets, runs. */
   const RestorationDiagnostics& getSourceRestoration() const { return source_restorer_.getDiagnostics(); }
   const RestorationDiagnostics& getTargetRestoration() const { return target_restorer_.getDiagnostics(); }
-  /** \brief The scans as the last rematch saw them (moved returns removed or restored), beam layout. */
+  /** \brief The scans as the last rematch saw them (moved returns removed or restored), beam layout; empty
+    * when the last align() ran no rematch. */
   const PointCloudSource& getCleanedSource() const { return *clean_source_; }
   const PointCloudTarget& getCleanedTarget() const { return *clean_target_; }
   ///@}

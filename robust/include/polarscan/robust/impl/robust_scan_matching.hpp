@@ -121,6 +121,8 @@ void RobustScanMatching<PointSource, PointTarget>::computeTransformation(PointCl
   rematches_ = 0;
   source_moved_ = MovedReturns();
   target_moved_ = MovedReturns();
+  clean_source_->clear();
+  clean_target_->clear();
   const Eigen::Vector3d start = planarPose(guess);
   pose_ = start.allFinite() ? start : Eigen::Vector3d::Zero();
   covariance_ = fallbackCovariance();
