@@ -31,7 +31,7 @@ double directionAngle(const Eigen::Vector2d& v) {
 }
 
 void computeCurvatureFunction(const ScanPoints& points, const ScanSegmentation& segmentation,
-                              double length_tolerance, CurvatureFunction& out) {
+                              double length_tolerance, CurvatureFunction& out, const std::vector<std::uint8_t>* only) {
   if (!(length_tolerance > 0.0) || !std::isfinite(length_tolerance))
     throw std::invalid_argument("curvature length tolerance U = " + std::to_string(length_tolerance) +
                                 " m must be > 0");
@@ -40,7 +40,9 @@ void computeCurvatureFunction(const ScanPoints& points, const ScanSegmentation& 
   out.value.assign(n, std::numeric_limits<double>::quiet_NaN());
   out.gradient.assign(n, 0.0);
   out.arc_length.assign(n, 0.0);
-  for (const Segment& s : segmentation.segments) {
+  for (std::size_t k = 0; k < segmentation.segments.size(); ++k) {
+    if (only && !(*only)[k]) continue;
+    const Segment& s = segmentation.segments[k];
     for (std::size_t i = s.first + 1; i <= s.last; ++i)
       out.arc_length[i] = out.arc_length[i - 1] + (points[i] - points[i - 1]).norm();
     if (s.first == s.last) continue;  // one point: no direction

@@ -30,6 +30,7 @@ ScanRestorer::ScanRestorer(const RestorationParameters& parameters) : parameters
 
 const ScanPoints& ScanRestorer::restore(const PolarScan& scan) {
   if (!prepare(scan)) return output_;
+  computeCurvatureFunction(points_, diagnostics_.segmentation, parameters_.length_tolerance, diagnostics_.curvature);
   findRestorationTargets(diagnostics_.segmentation, diagnostics_.curvature, scan.geometry.beam_count,
                          parameters_.targets, diagnostics_.targets);
   restoreTargets(scan.geometry.beam_count);
@@ -45,6 +46,13 @@ const ScanPoints& ScanRestorer::restore(const PolarScan& scan, const std::vector
                                   "-beam scan or not after the previous target");
   }
   if (!prepare(scan)) return output_;
+  // The interpolations read the curvature function of the anchors' segments only (beams first-2..last+2).
+  const ScanSegmentation& seg = diagnostics_.segmentation;
+  segment_needed_.assign(seg.segments.size(), 0);
+  for (const RestorationTarget& t : targets)
+    for (std::size_t i = t.first < 2 ? 0 : t.first - 2; i <= t.last + 2 && i < seg.segment_index.size(); ++i)
+      if (seg.segment_index[i] >= 0) segment_needed_[static_cast<std::size_t>(seg.segment_index[i])] = 1;
+  computeCurvatureFunction(points_, seg, parameters_.length_tolerance, diagnostics_.curvature, &segment_needed_);
   diagnostics_.targets = targets;
   restoreTargets(scan.geometry.beam_count);
   return output_;
@@ -70,7 +78,6 @@ bool ScanRestorer::prepare(const PolarScan& scan) {
     return false;
   }
   segmentScan(scan, points_, parameters_.segmentation, diagnostics_.segmentation);
-  computeCurvatureFunction(points_, diagnostics_.segmentation, parameters_.length_tolerance, diagnostics_.curvature);
   return true;
 }
 

@@ -32,9 +32,12 @@ struct CurvatureFunction {
   * g_N = g_{N-1}). Eq. (11)'s sums telescope: g_i = atan2(y_{i+v} - y_i, x_{i+v} - x_i).
   * Runs in O(N): the chain end i + v_i never decreases with i (triangle inequality).
   * \param length_tolerance U [m]; > 0.
+  * \param only when given (one flag per segment), only the flagged segments are computed; the others keep
+  *        v = 0, g = NaN, theta = 0 and s = 0 (the restoration of given targets needs only theirs).
   */
 void computeCurvatureFunction(const ScanPoints& points, const ScanSegmentation& segmentation,
-                              double length_tolerance, CurvatureFunction& out);
+                              double length_tolerance, CurvatureFunction& out,
+                              const std::vector<std::uint8_t>* only = nullptr);
 
 /** \brief The curvature value at point i seen from behind: Eq. (10) run backwards from i inside its
   * segment (the longest straight chain ending at i), Eq. (11) over that chain, pointing forwards [rad].

@@ -66,7 +66,8 @@ class ScanRestorer {
   const RestorationDiagnostics& getDiagnostics() const { return diagnostics_; }
 
  private:
-  /** Validates, converts the scan to points and segments it; false when it is passed through (< 3 returns). */
+  /** Validates, converts the scan to points and segments it (the curvature function is the caller's);
+    * false when it is passed through (< 3 returns). */
   bool prepare(const PolarScan& scan);
   /** Marks diagnostics_.targets and restores their runs. */
   void restoreTargets(std::size_t beam_count);
@@ -102,6 +103,7 @@ class ScanRestorer {
   ScanPoints output_;
   ScanPoints polyline_;
   std::vector<std::uint8_t> is_target_;
+  std::vector<std::uint8_t> segment_needed_;  // per segment: its curvature function is needed
   std::vector<double> scratch_;
   std::vector<RestorationRun> split_runs_;  // the runs after splitting (swapped into diagnostics_)
   std::vector<double> crossings_;  // range of each run beam's crossing with the restored surface, NaN: none
