@@ -59,7 +59,9 @@ TEST(SystemClaims, TheRobustPipelineBeatsPsmOnDynamicPairsAndLosesNoStaticPair) 
     EXPECT_GT(robust.dynamic_ok, psm.dynamic_ok) << method;
     // Loses no static pair: every static pair PSM solves, the pipeline solves.
     for (const auto& [id, ok] : psm.ok)
-      if (ok && id.rfind("static", 0) == 0) EXPECT_TRUE(robust.ok.at(id)) << method << " lost " << id;
+      if (ok && id.rfind("static", 0) == 0) {
+        EXPECT_TRUE(robust.ok.at(id)) << method << " lost " << id;
+      }
   }
 }
 

@@ -18,11 +18,14 @@ template <typename PointT>
 class ScanCloudReader {
  public:
   /** \brief Reads `cloud` on `geometry`, or on its inferred grid when geometry.beam_count == 0.
-    * \throws ScanModelError when the cloud does not fit the scan model.
+    * \throws ScanModelError when the cloud does not fit the scan model; its message starts with "`what`: "
+    *         when `what` is given (e.g. "target cloud").
     */
-  void read(const pcl::PointCloud<PointT>& cloud, const ScanGeometry& geometry, PolarScan& out);
+  void read(const pcl::PointCloud<PointT>& cloud, const ScanGeometry& geometry, PolarScan& out,
+            const char* what = nullptr);
 
  private:
+  void readUnnamed(const pcl::PointCloud<PointT>& cloud, const ScanGeometry& geometry, PolarScan& out);
   /** \brief The direct path; false when the cloud is not one point per beam of `geometry`. */
   bool readOnGrid(const pcl::PointCloud<PointT>& cloud, const ScanGeometry& geometry, PolarScan& out);
 

@@ -52,20 +52,12 @@ PsmConfig PolarScanMatching<PointSource, PointTarget>::getConfig() const {
 template <typename PointSource, typename PointTarget>
 void PolarScanMatching<PointSource, PointTarget>::prepareScans() {
   if (target_changed_) {
-    try {
-      target_reader_.read(*target_, target_geometry_, target_scan_);
-    } catch (const std::exception& e) {
-      throw ScanModelError(std::string("target cloud: ") + e.what());
-    }
+    target_reader_.read(*target_, target_geometry_, target_scan_, "target cloud");
     matcher_.setReference(target_scan_);
     target_changed_ = false;
   }
   matcher_.setConfig(resolvePsmConfig(getConfig(), target_scan_.geometry, sensor_preset_));
-  try {
-    source_reader_.read(*input_, source_geometry_, source_scan_);
-  } catch (const std::exception& e) {
-    throw ScanModelError(std::string("source cloud: ") + e.what());
-  }
+  source_reader_.read(*input_, source_geometry_, source_scan_, "source cloud");
 }
 
 template <typename PointSource, typename PointTarget>

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <string>
 
 #include <polarscan/registration/scan_cloud_reader.h>
 
@@ -33,7 +35,18 @@ bool ScanCloudReader<PointT>::readOnGrid(const pcl::PointCloud<PointT>& cloud, c
 
 template <typename PointT>
 void ScanCloudReader<PointT>::read(const pcl::PointCloud<PointT>& cloud, const ScanGeometry& geometry,
-                                   PolarScan& out) {
+                                   PolarScan& out, const char* what) {
+  if (!what) return readUnnamed(cloud, geometry, out);
+  try {
+    readUnnamed(cloud, geometry, out);
+  } catch (const std::exception& e) {
+    throw ScanModelError(std::string(what) + ": " + e.what());
+  }
+}
+
+template <typename PointT>
+void ScanCloudReader<PointT>::readUnnamed(const pcl::PointCloud<PointT>& cloud, const ScanGeometry& geometry,
+                                          PolarScan& out) {
   ScanCloudOptions options;
   options.min_valid_points = 0;  // too few valid readings is the matcher's failure, not a model error
   if (geometry.beam_count > 0) {

@@ -133,16 +133,8 @@ void RobustScanMatching<PointSource, PointTarget>::computeTransformation(PointCl
   };
   try {
     if (!start.allFinite()) throw std::invalid_argument("the initial guess is not finite");
-    try {
-      target_reader_.read(*target_, target_geometry_, target_scan_);
-    } catch (const std::exception& e) {
-      throw ScanModelError(std::string("target cloud: ") + e.what());
-    }
-    try {
-      source_reader_.read(*input_, source_geometry_, source_scan_);
-    } catch (const std::exception& e) {
-      throw ScanModelError(std::string("source cloud: ") + e.what());
-    }
+    target_reader_.read(*target_, target_geometry_, target_scan_, "target cloud");
+    source_reader_.read(*input_, source_geometry_, source_scan_, "source cloud");
     config_.validate(target_scan_.geometry.angle_increment);
     source_restorer_.setParameters(config_.restoration);
     target_restorer_.setParameters(config_.restoration);
