@@ -273,6 +273,66 @@ TEST(PsmTranslationStep, SolvesTheWeightedLeastSquaresOfEq4) {
   EXPECT_EQ(estimateTranslation(reference, beams, current, selection).used, reference.valid_count - 1);
 }
 
+TEST(PsmTranslationStep, WeightsChangeTheAnswerAsEq3Says) {
+  // Residuals that no translation explains exactly: Eq. (3)'s form plus a bias of 0.3 m on every fourth
+  // bearing (a person, a door). The step must be the weighted least-squares solution with
+  // w = C / (dr^2 + C), computed here independently, and differ from the unweighted one by more than the
+  // tolerance (so a weight of 1 would fail this test).
+  const PreprocessedScan reference = preprocessed(room(), {0, 0, 0});
+  BeamTable beams;
+  beams.build(reference.geometry);
+  const double dx = 0.05, dy = 0.02;
+  ResampledScan current;
+  current.range.resize(reference.range.size());
+  current.flags.assign(reference.range.size(), 0);
+  Eigen::Matrix2d weighted_a = Eigen::Matrix2d::Zero(), plain_a = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d weighted_b = Eigen::Vector2d::Zero(), plain_b = Eigen::Vector2d::Zero();
+  ResidualSelection selection;
+  selection.weighting_factor = 0.01;  // C [m^2]: a 0.3 m residual weighs 0.1, an exact one 1
+  for (std::size_t j = 0; j < reference.range.size(); ++j) {
+    const double dr = beams.cos[j] * dx + beams.sin[j] * dy + (j % 4 == 0 ? 0.3 : 0.0);
+    current.range[j] = reference.range[j] - static_cast<float>(dr);
+    if (!reference.valid[j]) continue;
+    const double used_dr = reference.range[j] - current.range[j];  // as the step sees it, in float
+    const Eigen::Vector2d h(beams.cos[j], beams.sin[j]);
+    const double w = selection.weighting_factor / (used_dr * used_dr + selection.weighting_factor);
+    weighted_a += w * h * h.transpose();
+    weighted_b += w * h * used_dr;
+    plain_a += h * h.transpose();
+    plain_b += h * used_dr;
+  }
+  const Eigen::Vector2d weighted = weighted_a.ldlt().solve(weighted_b);
+  const Eigen::Vector2d plain = plain_a.ldlt().solve(plain_b);
+  const TranslationStep step = estimateTranslation(reference, beams, current, selection);
+  // Tolerance: float ranges (1e-7 relative on ranges of a few metres) through a well-conditioned 2x2 system.
+  EXPECT_NEAR(step.correction.x(), weighted.x(), 1e-5);
+  EXPECT_NEAR(step.correction.y(), weighted.y(), 1e-5);
+  EXPECT_GT((weighted - plain).norm(), 0.01) << "the bias must move the unweighted solution";
+}
+
+TEST(PsmTranslationStep, RobustScaleIsTheMedianAbsoluteResidualTimes1Point4826) {
+  // Residuals 0, 0.01, ..., 0.1 m on eleven usable bearings, the rest unusable: the median |dr| is 0.05 m.
+  const PreprocessedScan reference = preprocessed(room(), {0, 0, 0});
+  BeamTable beams;
+  beams.build(reference.geometry);
+  TranslationRows rows;
+  rows.build(reference, beams, nullptr);
+  ResampledScan current;
+  current.range.assign(reference.range.size(), 0.0f);
+  current.flags.assign(reference.range.size(), ResampledScan::kEmpty);
+  std::size_t k = 0;
+  for (std::size_t j = 0; j < reference.range.size() && k < 11; ++j) {
+    if (!reference.valid[j]) continue;
+    current.flags[j] = 0;
+    current.range[j] = reference.range[j] - static_cast<float>(0.01 * static_cast<double>(k++));
+  }
+  ASSERT_EQ(k, 11u);
+  std::vector<float> scratch;
+  EXPECT_NEAR(robustResidualScale(rows, current, ResidualSelection(), scratch), 1.4826 * 0.05, 1e-6);
+  current.flags.assign(reference.range.size(), ResampledScan::kEmpty);
+  EXPECT_TRUE(std::isnan(robustResidualScale(rows, current, ResidualSelection(), scratch)));
+}
+
 TEST(PsmTranslationStep, SurfaceNormalRowsRecoverATranslationAlongACorridor) {
   // Corridor with end walls, current scan 0.3 m further along: the bearing rows of Eq. (4) under-estimate
   // the along-corridor step, the surface-normal rows get it in one step (up to linearisation).
