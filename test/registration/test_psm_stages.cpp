@@ -421,6 +421,50 @@ TEST(PsmOrientationStep, ReportsEdgeAndMissingOverlap) {
 
 // --- covariance -----------------------------------------------------------------------------------
 
+TEST(PsmCovariance, EqualsSigmaSquaredTimesTheInverseInformationOnAHandWorkedCase) {
+  // Four reference points on the walls x = 2 and y = 2 of a corner, seen from the origin:
+  //   (2, 0) and (2, 1) with normal (1, 0); (0, 2) and (1, 2) with normal (0, 1).
+  // Row of (x, y, theta) for point p on normal n seen along u: (n_x, n_y, n . perp(p)) / (n . u), perp(v) =
+  // (-v_y, v_x); n . u = 1 for the first of each pair and 2 / sqrt(5) for the second. By hand:
+  //   (1, 0, 0), (0, 1, 0), sqrt(5)/2 (1, 0, -1), sqrt(5)/2 (0, 1, 1), so with unit weights
+  //   J^T J = [[2.25, 0, -1.25], [0, 2.25, 1.25], [-1.25, 1.25, 2.5]].
+  TranslationRows rows;
+  const double px[4] = {2, 2, 0, 1}, py[4] = {0, 1, 2, 2}, nx[4] = {1, 1, 0, 0}, ny[4] = {0, 0, 1, 1};
+  rows.has_normals = true;
+  for (int j = 0; j < 4; ++j) {
+    const double r = std::hypot(px[j], py[j]);
+    rows.valid.push_back(1);
+    rows.range.push_back(static_cast<float>(r));
+    rows.ux.push_back(px[j] / r);
+    rows.uy.push_back(py[j] / r);
+    rows.px.push_back(px[j]);
+    rows.py.push_back(py[j]);
+    rows.nx.push_back(nx[j]);
+    rows.ny.push_back(ny[j]);
+    rows.incidence.push_back((nx[j] * px[j] + ny[j] * py[j]) / r);
+    rows.one.push_back(1.0);
+    rows.normal_row.push_back(1.0);
+  }
+  Eigen::Matrix3d information;
+  information << 2.25, 0, -1.25, 0, 2.25, 1.25, -1.25, 1.25, 2.5;
+  ResampledScan current;
+  current.range = rows.range;  // no residual: sigma^2 is the floor's
+  current.flags.assign(4, 0);
+  const ResidualSelection selection;  // C = 0.49 m^2
+  const double floor = 0.01;
+  MatchQuality q = evaluateMatch(rows, current, Eigen::Vector3d::Zero(), selection, floor);
+  ASSERT_EQ(q.used, 4u);
+  EXPECT_TRUE(q.covariance.isApprox(floor * floor * information.inverse(), 1e-9)) << q.covariance;
+  // Residuals of 0.02 m on every bearing: each weight is w = C / (0.02^2 + C), the information w J^T J, and
+  // sigma^2 = dof * sum(w dr^2) / sum(w) with dof = n / (n - 3) = 4, i.e. 4 * 0.02^2 = 1.6e-3 m^2 (above the
+  // floor). Ranges are floats: the residual is 0.02 to 1e-7 relative.
+  for (float& r : current.range) r -= 0.02f;
+  const double dr = rows.range[0] - current.range[0];
+  const double w = selection.weighting_factor / (dr * dr + selection.weighting_factor);
+  q = evaluateMatch(rows, current, Eigen::Vector3d::Zero(), selection, floor);
+  EXPECT_TRUE(q.covariance.isApprox(4.0 * dr * dr * (w * information).inverse(), 1e-5)) << q.covariance;
+}
+
 TEST(PsmCovariance, CorridorIsWeakAlongItsAxis) {
   const auto quality = [](const Scene& scene) {
     const ReferenceStage reference(preprocessed(scene, {0, 0, 0}));
