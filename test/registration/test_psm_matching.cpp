@@ -5,6 +5,7 @@
 #include <pcl/common/transforms.h>
 #include <pcl/filters/filter.h>
 
+#include <polarscan/registration/polar_scan_matcher.h>
 #include <polarscan/registration/polar_scan_matching.h>
 
 #include "psm_scenes.h"
@@ -324,6 +325,54 @@ TEST(PsmFailures, MotionBoundFailsAMatchThatEndsFartherFromTheGuess) {
   psm.align(out);
   EXPECT_EQ(psm.getFailureReason(), PsmFailure::kInvalidInput);
   EXPECT_NE(psm.getFailureMessage().find("max_motion_translation"), std::string::npos) << psm.getFailureMessage();
+}
+
+/** The iteration at which the stop rule first holds for `stop_count` iterations in a row, rebuilt from the
+  * estimates PSM reports after every iteration: |dx| + |dy| of the last translation step under
+  * stop_translation and |dtheta| of the last rotation under stop_rotation (the class comment's rule). */
+int stopIteration(const std::vector<Eigen::Vector3d>& poses, const PsmMatchingConfig& m, bool alternate) {
+  double translation = 0.0, rotation = 0.0;
+  int in_a_row = 0;
+  for (std::size_t i = 1; i < poses.size(); ++i) {
+    const Eigen::Vector3d d = poses[i] - poses[i - 1];
+    const bool orientation_step = i == 1 || (alternate && (i - 1) % 2 == 0);
+    if (orientation_step) {
+      rotation = std::abs(d.z());
+    } else {
+      translation = std::abs(d.x()) + std::abs(d.y());
+      if (d.z() != 0.0) rotation = std::abs(d.z());
+    }
+    in_a_row = (translation < m.stop_translation && rotation < m.stop_rotation) ? in_a_row + 1 : 0;
+    if (in_a_row >= m.stop_count) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+TEST(PsmSchedule, StopRuleHoldsForStopCountIterationsInARowInBothSchedules) {
+  const simulation::RangeSensor sensor;
+  const PolarScan reference = simulation::castScan(room(), {0, 0, 0}, sensor);
+  const PolarScan current = simulation::castScan(room(), {0.3, 0.2, deg(5)}, sensor);
+  for (const bool reference_schedule : {false, true}) {
+    std::vector<int> iterations;
+    for (const int stop_count : {1, 3, 5}) {
+      PsmConfig config = reference_schedule ? referencePsmConfig() : PsmConfig();
+      config.matching.stop_count = stop_count;
+      config.matching.max_iterations = 60;
+      PolarScanMatcher matcher;
+      matcher.setConfig(resolvePsmConfig(config, reference.geometry, std::nullopt));
+      matcher.setReference(reference);
+      std::vector<Eigen::Vector3d> poses{Eigen::Vector3d::Zero()};
+      const PsmResult r = matcher.match(current, Eigen::Vector3d::Zero(), [&](const Eigen::Vector3d& p) { poses.push_back(p); });
+      ASSERT_TRUE(r.converged) << r.message;
+      ASSERT_EQ(static_cast<int>(poses.size()) - 1, r.iterations);
+      // The orientation search runs first and then, in the reference schedule, every other iteration.
+      EXPECT_EQ(r.iterations, stopIteration(poses, matcher.getConfig().matching, reference_schedule))
+          << "stop_count " << stop_count << (reference_schedule ? ", reference schedule" : "");
+      iterations.push_back(r.iterations);
+    }
+    EXPECT_LT(iterations[0], iterations[1]);
+    EXPECT_LT(iterations[1], iterations[2]);
+  }
 }
 
 TEST(PsmCovarianceEstimate, CorridorShowsItsWeakAxis) {
