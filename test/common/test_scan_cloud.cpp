@@ -55,6 +55,40 @@ TEST(ScanCloud, RecoversBeamsOfACloudThatDroppedInvalidBeams) {
   EXPECT_EQ(inferred.beam_count, 1081u);  // first and last beams are valid here
 }
 
+TEST(ScanCloud, ReturnsAFewMillimetresFromTheSensorAreNoReturnsNotAModelError) {
+  // Dust on the window, or a reading below range_min written as a tiny (here even negative) range: the
+  // point lands 3 mm from the origin, on the opposite side (bearing about -156 deg for beam 114).
+  PolarScan scan = roomScan();
+  pcl::PointCloud<pcl::PointXYZ> full;
+  fromPolarScan(scan, full);
+  for (std::size_t i : {113u, 114u}) {
+    const double b = scan.geometry.bearing(i);
+    full[i].x = static_cast<float>(-0.003 * std::cos(b));
+    full[i].y = static_cast<float>(-0.003 * std::sin(b));
+  }
+  for (const bool drop_invalid : {false, true}) {
+    pcl::PointCloud<pcl::PointXYZ> cloud;
+    for (const auto& p : full)
+      if (!drop_invalid || std::isfinite(p.x)) cloud.push_back(p);
+    const ScanGeometry g = inferScanGeometry(cloud);  // from float points: equal to ~1e-7 rad
+    EXPECT_EQ(g.beam_count, scan.geometry.beam_count) << (drop_invalid ? "dropped" : "one point per beam");
+    EXPECT_NEAR(g.angle_min, scan.geometry.angle_min, 1e-6);
+    EXPECT_NEAR(g.angle_increment, scan.geometry.angle_increment, 1e-8);
+    const PolarScan back = toPolarScan(cloud, scan.geometry);
+    EXPECT_FALSE(std::isfinite(back.ranges[113]));
+    EXPECT_FALSE(std::isfinite(back.ranges[114]));
+    EXPECT_NEAR(back.ranges[115], scan.ranges[115], 1e-5);
+    EXPECT_EQ(back.validCount(), scan.validCount() - 2);
+  }
+  // With the check off (min_range 0) the same cloud breaks the bearing order, as it used to.
+  ScanCloudOptions no_check;
+  no_check.min_range = 0.0;
+  pcl::PointCloud<pcl::PointXYZ> dropped;
+  for (const auto& p : full)
+    if (std::isfinite(p.x)) dropped.push_back(p);
+  EXPECT_THROW(inferScanGeometry(dropped, no_check), ScanModelError);
+}
+
 TEST(ScanCloud, RejectsInconsistentClouds) {
   pcl::PointCloud<pcl::PointXYZ> cloud;
   for (double a : {0.0, 0.1, 0.05, 0.2}) cloud.push_back({float(std::cos(a)), float(std::sin(a)), 0.f});

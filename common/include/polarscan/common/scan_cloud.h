@@ -19,6 +19,10 @@ struct ScanCloudOptions {
   /** \brief How far a bearing may lie off its grid line [fraction of the increment]; default 0.25,
     * range (0, 0.5). */
   double grid_tolerance = 0.25;
+  /** \brief Points closer to the sensor than this are no returns [m]; default 0.01 (below every scanning
+    * laser's minimum range); range >= 0. Dust on the window or a reading below the sensor's range_min
+    * lands a few millimetres from the origin, where its bearing says nothing about its beam. */
+  double min_range = 0.01;
 };
 
 /** \brief Infers the bearing grid of a scan cloud.

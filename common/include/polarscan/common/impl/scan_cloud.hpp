@@ -18,7 +18,7 @@ struct CloudBearings {
 };
 
 template <typename PointT>
-CloudBearings collectBearings(const pcl::PointCloud<PointT>& cloud) {
+CloudBearings collectBearings(const pcl::PointCloud<PointT>& cloud, double min_range) {
   CloudBearings out;
   out.index.reserve(cloud.size());
   out.bearing.reserve(cloud.size());
@@ -30,7 +30,7 @@ CloudBearings collectBearings(const pcl::PointCloud<PointT>& cloud) {
       continue;
     }
     const double r = std::hypot(static_cast<double>(p.x), static_cast<double>(p.y));
-    if (r <= 0.0) {  // a point at the sensor origin carries no bearing: treat as no return
+    if (!(r > 0.0) || r < min_range) {  // at or next to the sensor origin: no bearing, no return
       out.has_placeholders = true;
       continue;
     }
@@ -57,7 +57,7 @@ ScanGeometry inferGrid(const CloudBearings& b, std::size_t cloud_size, double to
 
 template <typename PointT>
 ScanGeometry inferScanGeometry(const pcl::PointCloud<PointT>& cloud, const ScanCloudOptions& options) {
-  const detail::CloudBearings b = detail::collectBearings(cloud);
+  const detail::CloudBearings b = detail::collectBearings(cloud, options.min_range);
   detail::requireEnoughPoints(b.bearing.size(), std::max<std::size_t>(options.min_valid_points, 2));
   detail::requireMonotonic(b);
   return detail::inferGrid(b, cloud.size(), options.grid_tolerance);
@@ -67,7 +67,7 @@ template <typename PointT>
 PolarScan toPolarScan(const pcl::PointCloud<PointT>& cloud, const ScanGeometry& geometry,
                       const ScanCloudOptions& options) {
   geometry.validate();
-  const detail::CloudBearings b = detail::collectBearings(cloud);
+  const detail::CloudBearings b = detail::collectBearings(cloud, options.min_range);
   detail::requireEnoughPoints(b.bearing.size(), options.min_valid_points);
   PolarScan scan;
   scan.geometry = geometry;

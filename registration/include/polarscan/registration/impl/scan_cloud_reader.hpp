@@ -21,7 +21,7 @@ bool ScanCloudReader<PointT>::readOnGrid(const pcl::PointCloud<PointT>& cloud, c
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const float x = cloud[i].x, y = cloud[i].y;
     const float r = std::sqrt(x * x + y * y);
-    if (!std::isfinite(r) || r <= 0.0f) {
+    if (!std::isfinite(r) || !(r >= static_cast<float>(options.min_range)) || r <= 0.0f) {
       out.ranges[i] = std::numeric_limits<float>::quiet_NaN();
       continue;
     }
