@@ -155,8 +155,7 @@ PsmResult PolarScanMatcher::match(const PolarScan& current, const Eigen::Vector3
   return result;
 }
 
-MatchQuality PolarScanMatcher::evaluate(Run& run) {
-  if (std::abs(run.pose.z()) > M_PI) run.pose.z() = wrapAngle(run.pose.z());
+MatchQuality PolarScanMatcher::evaluate(const Run& run) {
   projectAndResample(run.pose);
   return evaluateMatch(translation_rows_, resampled_, run.pose, run.selection, config_.matching.residual_sigma_floor);
 }
@@ -186,7 +185,6 @@ void PolarScanMatcher::restartAlongWeakDirection(Run& run, MatchQuality& quality
     Run candidate = iterate(start, false, IterationCallback());
     iterations += candidate.iterations;
     if (candidate.failure != PsmFailure::kNone) continue;
-    if (std::abs(candidate.pose.z()) > M_PI) candidate.pose.z() = wrapAngle(candidate.pose.z());
     const double score = agreement(candidate.pose);
     if (score > best_score) {
       best_score = score;
@@ -223,11 +221,11 @@ PolarScanMatcher::Run PolarScanMatcher::iterate(const Eigen::Vector3d& start, bo
   double last_translation = 0.0, last_rotation = 0.0;
   int small_in_a_row = 0;
   bool first_orientation = search_orientation;
+  // With kSurfaceNormal rows the translation step carries the rotation, so the whole-beam search may run
+  // only once (first); the reference alternates throughout.
+  const bool alternate = m.repeat_orientation_search || m.translation_jacobian != PsmTranslationJacobian::kSurfaceNormal;
   for (int iter = 0; iter < m.max_iterations && run.failure == PsmFailure::kNone; ++iter) {
     projectAndResample(pose);
-    // With kSurfaceNormal rows the translation step carries the rotation, so the whole-beam search may
-    // run only once (first); the reference alternates throughout.
-    const bool alternate = m.repeat_orientation_search || m.translation_jacobian != PsmTranslationJacobian::kSurfaceNormal;
     if (iter % 2 == 0 && (alternate ? search_orientation || iter > 0 : first_orientation)) {
       fillMasked(resampled_.range, [this](std::size_t j) { return resampled_.flags[j] == 0; }, current_masked_);
       OrientationSearchOptions search = orientation_options;
@@ -290,6 +288,7 @@ PolarScanMatcher::Run PolarScanMatcher::iterate(const Eigen::Vector3d& start, bo
       break;
     }
   }
+  if (std::abs(pose.z()) > M_PI) pose.z() = wrapAngle(pose.z());
   run.pose = pose;
   return run;
 }

@@ -67,10 +67,11 @@ class PolarScanMatcher {
     /** \brief The selection (robust weights) of the last translation step. */
     ResidualSelection selection;
   };
-  /** \brief Iterations from `start`, beginning with the orientation search when `search_orientation`. */
+  /** \brief Iterations from `start`, beginning with the orientation search when `search_orientation`;
+    * the run's angle is wrapped to (-pi, pi]. */
   Run iterate(const Eigen::Vector3d& start, bool search_orientation, const IterationCallback& callback);
-  /** \brief Wraps the run's angle and evaluates the match at its pose. */
-  MatchQuality evaluate(Run& run);
+  /** \brief Evaluates the match at the run's pose. */
+  MatchQuality evaluate(const Run& run);
   /** \brief Protection against a neighbouring minimum of repeated structure: reruns from the pose moved
     * +-restart_distance along the least constrained direction and keeps the run with the largest agreement. */
   void restartAlongWeakDirection(Run& run, MatchQuality& quality);
