@@ -63,17 +63,30 @@ void computeCurvatureFunction(const ScanPoints& points, const ScanSegmentation& 
   }
 }
 
-double backwardCurvature(const ScanPoints& points, const ScanSegmentation& segmentation,
-                         const CurvatureFunction& curvature, double length_tolerance, std::size_t i) {
+CurvatureSample forwardCurvature(const ScanSegmentation& segmentation, const CurvatureFunction& curvature,
+                                 std::size_t i) {
+  CurvatureSample sample;
+  sample.value = curvature.value[i];
   const int segment = segmentation.segment_index[i];
-  if (segment < 0 || segmentation.segments[static_cast<std::size_t>(segment)].first == i)
-    return std::numeric_limits<double>::quiet_NaN();
+  const bool last = segment >= 0 && segmentation.segments[static_cast<std::size_t>(segment)].last == i && i > 0;
+  const std::size_t from = last ? i - 1 : i;  // g_N = g_{N-1}: the chord of N-1
+  sample.position = static_cast<double>(from) + 0.5 * curvature.maximum_length[from];
+  return sample;
+}
+
+CurvatureSample backwardCurvature(const ScanPoints& points, const ScanSegmentation& segmentation,
+                                  const CurvatureFunction& curvature, double length_tolerance, std::size_t i) {
+  CurvatureSample sample;
+  sample.position = static_cast<double>(i);
+  const int segment = segmentation.segment_index[i];
+  if (segment < 0 || segmentation.segments[static_cast<std::size_t>(segment)].first == i) return sample;
   const std::size_t first = segmentation.segments[static_cast<std::size_t>(segment)].first;
   const std::vector<double>& s = curvature.arc_length;
   std::size_t start = i - 1;
   while (start > first && s[i] - s[start - 1] < (points[i] - points[start - 1]).norm() + length_tolerance) --start;
-  const Eigen::Vector2d chord = points[i] - points[start];
-  return directionAngle(chord);
+  sample.value = directionAngle(points[i] - points[start]);
+  sample.position = 0.5 * static_cast<double>(start + i);
+  return sample;
 }
 
 }  // namespace polarscan

@@ -33,12 +33,13 @@ double fraction(std::size_t j, std::size_t is, std::size_t ie) {
 
 }  // namespace
 
-double linearCurvature(double g_left, double g_right, std::size_t j, std::size_t is, std::size_t ie) {
-  return wrapAngle(g_left + wrapAngle(g_right - g_left) * fraction(j, is, ie));
+double linearCurvature(const CurvatureSample& left, const CurvatureSample& right, double position) {
+  const double span = right.position - left.position;
+  return wrapAngle(left.value + wrapAngle(right.value - left.value) * (position - left.position) / span);
 }
 
-double nearestCurvature(double g_left, double g_right, std::size_t j, std::size_t is, std::size_t ie) {
-  return j + 1 - is <= ie + 1 - j ? g_left : g_right;
+double nearestCurvature(double g_left, double g_right, std::size_t k, std::size_t l) {
+  return 2 * k + 1 <= l + 1 ? g_left : g_right;
 }
 
 Eigen::Vector4d fitCubic(const Eigen::Vector4d& t, const Eigen::Vector4d& g) {
@@ -94,14 +95,14 @@ RunRestoration restoreRun(const RunContext& c, std::size_t is, std::size_t ie, I
   const std::size_t right = ie + 1;
   const std::size_t l = ie - is + 1;
   const auto leftCurvature = [&](std::size_t i) {
-    const double backward = backwardCurvature(c.points, c.segmentation, c.curvature, c.length_tolerance, i);
-    return std::isfinite(backward) ? backward : c.curvature.value[i];
+    const CurvatureSample backward = backwardCurvature(c.points, c.segmentation, c.curvature, c.length_tolerance, i);
+    return std::isfinite(backward.value) ? backward : forwardCurvature(c.segmentation, c.curvature, i);
   };
-  const double g_left = leftCurvature(left);
-  const double g_right = c.curvature.value[right];
+  const CurvatureSample g_left = leftCurvature(left);
+  const CurvatureSample g_right = forwardCurvature(c.segmentation, c.curvature, right);
   RunRestoration result;
   result.used = method;
-  if (method != Interpolation::kCartesian && !(std::isfinite(g_left) && std::isfinite(g_right)))
+  if (method != Interpolation::kCartesian && !(std::isfinite(g_left.value) && std::isfinite(g_right.value)))
     result.used = Interpolation::kCartesian;
   if (result.used == Interpolation::kPolynomial &&
       !(usableNeighbour(c, static_cast<long>(is) - 2, left) && usableNeighbour(c, static_cast<long>(ie) + 2, right)))
@@ -111,23 +112,27 @@ RunRestoration restoreRun(const RunContext& c, std::size_t is, std::size_t ie, I
     for (std::size_t j = is; j <= ie; ++j) out[j - is] = cartesianLinear(c.points[left], c.points[right], j, is, ie);
     return result;
   }
-  scratch.resize(l + 1);  // g^res_{is-1} .. g^res_{ie}
-  scratch[0] = g_left;
+  scratch.resize(l + 1);  // the step directions from is-1 to ie+1, step k at its middle is-1 + k + 1/2
+  const auto stepMiddle = [&](std::size_t k) { return static_cast<double>(left + k) + 0.5; };
   if (result.used == Interpolation::kPolynomial) {
-    // Angles unwrapped around g_{is-1}; indices relative to is - 1 (t = -1, 0, l + 1, l + 2).
-    const double d = static_cast<double>(l);
-    const Eigen::Vector4d t(-1.0, 0.0, d + 1.0, d + 2.0);
-    const Eigen::Vector4d g(wrapAngle(leftCurvature(is - 2) - g_left), 0.0, wrapAngle(g_right - g_left),
-                            wrapAngle(c.curvature.value[ie + 2] - g_left));
-    const Eigen::Vector4d a = fitCubic(t, g);  // Eq. (19) with n = 3
-    for (std::size_t k = 1; k <= l; ++k) {
-      const double x = static_cast<double>(k);
-      scratch[k] = g_left + ((a[0] * x + a[1]) * x + a[2]) * x + a[3];
+    // Eq. (19) with n = 3 through g_{is-2}, g_{is-1}, g_{ie+1}, g_{ie+2} at their places, in beams
+    // relative to is - 1 and angles unwrapped around g_{is-1} (well conditioned at 1081 beams).
+    const CurvatureSample samples[4] = {leftCurvature(is - 2), g_left, g_right,
+                                        forwardCurvature(c.segmentation, c.curvature, ie + 2)};
+    Eigen::Vector4d t, g;
+    for (int k = 0; k < 4; ++k) {
+      t[k] = samples[k].position - static_cast<double>(left);
+      g[k] = wrapAngle(samples[k].value - g_left.value);
     }
+    const Eigen::Vector4d a = fitCubic(t, g);  // Eq. (20)
+    for (std::size_t k = 0; k <= l; ++k) {
+      const double x = stepMiddle(k) - static_cast<double>(left);
+      scratch[k] = g_left.value + ((a[0] * x + a[1]) * x + a[2]) * x + a[3];
+    }
+  } else if (result.used == Interpolation::kLinear) {
+    for (std::size_t k = 0; k <= l; ++k) scratch[k] = linearCurvature(g_left, g_right, stepMiddle(k));
   } else {
-    for (std::size_t j = is; j <= ie; ++j)
-      scratch[j + 1 - is] = result.used == Interpolation::kLinear ? linearCurvature(g_left, g_right, j, is, ie)
-                                                                  : nearestCurvature(g_left, g_right, j, is, ie);
+    for (std::size_t k = 0; k <= l; ++k) scratch[k] = nearestCurvature(g_left.value, g_right.value, k, l);
   }
   result.closure_error = reconstructChain(c.points[left], c.points[right], scratch.data(), l, out);
   if (result.closure_error > c.max_chain_closure * (c.points[right] - c.points[left]).norm()) {

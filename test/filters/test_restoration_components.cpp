@@ -300,20 +300,49 @@ TEST(Interpolation, ParseAndPrint) {
 }
 
 TEST(Interpolation, LinearCurvatureEq15) {
-  // is = 5, ie = 7: four gaps from beam 4 to beam 8.
-  EXPECT_NEAR(linearCurvature(0.0, 0.4, 5, 5, 7), 0.1, 1e-12);
-  EXPECT_NEAR(linearCurvature(0.0, 0.4, 6, 5, 7), 0.2, 1e-12);
-  EXPECT_NEAR(linearCurvature(0.0, 0.4, 7, 5, 7), 0.3, 1e-12);
+  // The paper's places, is - 1 = 4 and ie + 1 = 8: four gaps from beam 4 to beam 8.
+  const CurvatureSample left{0.0, 4.0};
+  const CurvatureSample right{0.4, 8.0};
+  EXPECT_NEAR(linearCurvature(left, right, 5.0), 0.1, 1e-12);
+  EXPECT_NEAR(linearCurvature(left, right, 6.0), 0.2, 1e-12);
+  EXPECT_NEAR(linearCurvature(left, right, 7.5), 0.35, 1e-12);  // a step's middle
+  // Places at the chords' middles, 2 and 12: a tenth of the turn per beam.
+  EXPECT_NEAR(linearCurvature({0.0, 2.0}, {1.0, 12.0}, 4.5), 0.25, 1e-12);
   // The shorter turn across +-pi: halfway between 170 and -170 deg is 180 deg.
-  EXPECT_NEAR(std::abs(linearCurvature(170 * kDeg, -170 * kDeg, 6, 5, 7)), M_PI, 1e-12);
+  EXPECT_NEAR(std::abs(linearCurvature({170 * kDeg, 4.0}, {-170 * kDeg, 8.0}, 6.0)), M_PI, 1e-12);
+}
+
+TEST(CurvatureFunction, SamplesSitAtTheMiddleOfTheirChords) {
+  // A straight segment of 9 points, then a one-point segment: v_i reaches the segment's end.
+  ScanPoints p;
+  for (int i = 0; i < 9; ++i) p.emplace_back(1.0, 0.1 * i);
+  p.emplace_back(5.0, 0.0);
+  ScanSegmentation s;
+  s.segments = {{0, 8}, {9, 9}};
+  s.breakpoint.assign(p.size(), 0);
+  s.segment_index = {0, 0, 0, 0, 0, 0, 0, 0, 0, 1};
+  CurvatureFunction c;
+  computeCurvatureFunction(p, s, 0.01, c);
+  const CurvatureSample forward = forwardCurvature(s, c, 2);  // chord 2..8
+  EXPECT_NEAR(forward.value, M_PI / 2, 1e-12);
+  EXPECT_DOUBLE_EQ(forward.position, 5.0);
+  EXPECT_DOUBLE_EQ(forwardCurvature(s, c, 8).position, 7.5);  // g_N = g_{N-1}: chord 7..8
+  const CurvatureSample backward = backwardCurvature(p, s, c, 0.01, 6);  // chord 0..6
+  EXPECT_NEAR(backward.value, M_PI / 2, 1e-12);
+  EXPECT_DOUBLE_EQ(backward.position, 3.0);
+  EXPECT_TRUE(std::isnan(backwardCurvature(p, s, c, 0.01, 0).value));  // first of its segment
+  EXPECT_TRUE(std::isnan(forwardCurvature(s, c, 9).value));             // one-point segment
 }
 
 TEST(Interpolation, NearestCurvatureSplitsTheRunInHalves) {
-  EXPECT_EQ(nearestCurvature(1.0, 2.0, 5, 5, 8), 1.0);
-  EXPECT_EQ(nearestCurvature(1.0, 2.0, 6, 5, 8), 1.0);
-  EXPECT_EQ(nearestCurvature(1.0, 2.0, 7, 5, 8), 2.0);
-  EXPECT_EQ(nearestCurvature(1.0, 2.0, 8, 5, 8), 2.0);
-  EXPECT_EQ(nearestCurvature(1.0, 2.0, 6, 5, 7), 1.0);  // the middle of an odd run goes left
+  // l = 3 targets, 4 steps: two take g_left, two g_right.
+  EXPECT_EQ(nearestCurvature(1.0, 2.0, 0, 3), 1.0);
+  EXPECT_EQ(nearestCurvature(1.0, 2.0, 1, 3), 1.0);
+  EXPECT_EQ(nearestCurvature(1.0, 2.0, 2, 3), 2.0);
+  EXPECT_EQ(nearestCurvature(1.0, 2.0, 3, 3), 2.0);
+  // l = 2, 3 steps: the middle step, equally near both anchors, goes left.
+  EXPECT_EQ(nearestCurvature(1.0, 2.0, 1, 2), 1.0);
+  EXPECT_EQ(nearestCurvature(1.0, 2.0, 2, 2), 2.0);
 }
 
 TEST(Interpolation, CubicThroughFourSamplesEq20) {

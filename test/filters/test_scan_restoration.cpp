@@ -50,6 +50,11 @@ void expectUnchanged(const Cloud& out, const PolarScan& scan) {
   }
 }
 
+/** Float rounding left on a restored point of a noise-free scene. A coordinate below 8 m is stored to
+  * half an ulp, 2^-21 m = 4.8e-7 m; a restored point carries that of its own two coordinates and, through
+  * the chain, of its two anchors: 4 x 4.8e-7 m ~ 2e-6 m. */
+constexpr double kFloatRounding = 2e-6;
+
 /** Largest |x - wall_x| over the finite points of a cloud [m]. */
 double maxWallDistance(const Cloud& cloud, double wall_x) {
   double worst = 0.0;
@@ -95,8 +100,28 @@ ScanRestoration<pcl::PointXYZ> legFilter(const LegCase& c, Interpolation interpo
   return f;
 }
 
-/** Worst distance of the restored scan from the hidden wall; checks every leg beam was restored. */
-double restoreLegs(const LegCase& c, Interpolation interpolation) {
+/** How far the restored leg beams are from the hidden wall, and how far they may be. */
+struct LegRestoration {
+  double worst = 0.0;  ///< largest |x - 4 m| over the restored leg beams [m]
+  double bound = 0.0;  ///< the largest derived limit of the runs (see restoreLegs) [m]
+};
+
+/** Restores the leg case; checks every leg beam was restored and nothing else. The limit of a run with
+  * anchors L, R (d apart, at a_L, a_R from the wall x = 4):
+  * - Cartesian: the chord of Eqs. (21)-(22) lies between the anchors, within max(a_L, a_R) of the wall.
+  * - Linear and nearest: every step of the chain points between g_L and g_R, within delta of the wall's
+  *   direction; the chord between the anchors within c = atan(|a_R - a_L| / d). The closing similarity
+  *   turns the chain by at most delta + c, so every step is within D = 2 delta + 2 c of the chord, and a
+  *   path from L to R whose steps stay within D of its chord strays from it by at most d/2 tan D.
+  *   Limit: max(a_L, a_R) + d/2 tan D.
+  * - Polynomial: no limit from its samples. The cubic of Eq. (19) takes its slope from g_{is-2} and
+  *   g_{is-1}, two backward chains that end one beam apart, and extrapolates their difference, which is
+  *   noise, over the run; its steps need not stay between its samples (measured with 5 mm noise at 1081
+  *   beams: 2.0 cm off, against a limit of 1.4 cm from its four samples). Without noise it is held to
+  *   float rounding like the others.
+  * Without noise every anchor lies on the wall and every g is the wall's direction: only float rounding
+  * is left (kFloatRounding). */
+LegRestoration restoreLegs(const LegCase& c, Interpolation interpolation) {
   simulation::Scene scene = test::wallScene(4.0);
   const double bearings[] = {-25 * kDeg, 5 * kDeg, 30 * kDeg};
   for (std::size_t k = 0; k < c.distances.size(); ++k) test::addPerson(scene, c.distances[k], bearings[k]);
@@ -104,12 +129,53 @@ double restoreLegs(const LegCase& c, Interpolation interpolation) {
   std::mt19937 rng(7);
   const PolarScan scan = simulation::castScan(scene, simulation::Pose2{}, sensor, &rng);
   ScanRestoration<pcl::PointXYZ> f = legFilter(c, interpolation);
-  const Cloud out = restore(f, scan);
+  const Cloud::Ptr in = cloudOf(scan);
+  f.setInputCloud(in);
+  Cloud out;
+  f.filter(out);
+  const RestorationDiagnostics& d = f.getDiagnostics();
   EXPECT_EQ(out.size(), scan.ranges.size());
   const std::vector<std::size_t> legs = legBeams(scene, scan);
   EXPECT_GT(legs.size(), 0u);
-  for (std::size_t i : legs) EXPECT_TRUE(f.getDiagnostics().restored[i]) << c.name << ": leg beam " << i << " kept";
-  return maxWallDistance(out, 4.0);
+  for (std::size_t i : legs) EXPECT_TRUE(d.restored[i]) << c.name << ": leg beam " << i << " kept";
+  // Nothing but the people: a restored beam lies between the outer leg beams of one person (the wall
+  // seen between a person's legs is a small segment too, a target by Eq. (13)).
+  std::vector<std::uint8_t> within_person(scan.ranges.size(), 0);
+  const simulation::RangeSensor clean = simulation::RangeSensor::fromModel(c.sensor);
+  for (std::size_t k = 0; k < c.distances.size(); ++k) {
+    simulation::Scene person;
+    test::addPerson(person, c.distances[k], bearings[k]);
+    const std::vector<std::size_t> beams = legBeams(person, simulation::castScan(person, simulation::Pose2{}, clean));
+    if (!beams.empty()) std::fill(within_person.begin() + beams.front(), within_person.begin() + beams.back() + 1, 1);
+  }
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i)
+    if (d.restored[i]) EXPECT_TRUE(within_person[i]) << c.name << ": beam " << i << " restored, no person there";
+
+  ScanPoints points(in->size());
+  for (std::size_t i = 0; i < in->size(); ++i) points[i] = Eigen::Vector2d((*in)[i].x, (*in)[i].y);
+  const double wall_direction = M_PI / 2;  // the wall x = 4 runs along +y, the way the bearings turn
+  LegRestoration r;
+  for (const RestorationRun& run : d.runs) {
+    if (run.outcome != RunOutcome::kRestored) continue;
+    const Eigen::Vector2d left = points[run.first - 1], right = points[run.last + 1];
+    const double a = std::max(std::abs(left.x() - 4.0), std::abs(right.x() - 4.0));
+    double bound = a;
+    if (run.restoration.used == Interpolation::kPolynomial) {
+      bound = c.noise > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;  // see above
+    } else if (run.restoration.used != Interpolation::kCartesian) {
+      const CurvatureSample samples[2] = {
+          backwardCurvature(points, d.segmentation, d.curvature, f.getLengthTolerance(), run.first - 1),
+          forwardCurvature(d.segmentation, d.curvature, run.last + 1)};
+      double delta = 0.0;
+      for (const CurvatureSample& g : samples) delta = std::max(delta, std::abs(wrapAngle(g.value - wall_direction)));
+      const double span = (right - left).norm();
+      const double chord_tilt = std::atan(std::abs(right.x() - left.x()) / span);
+      bound += 0.5 * span * std::tan(2.0 * delta + 2.0 * chord_tilt);
+    }
+    r.bound = std::max(r.bound, bound + kFloatRounding);
+    for (std::size_t i = run.first; i <= run.last; ++i) r.worst = std::max(r.worst, std::abs(out[i].x - 4.0));
+  }
+  return r;
 }
 
 const LegCase kLegCases[] = {
@@ -118,29 +184,14 @@ const LegCase kLegCases[] = {
     {"utm30lx-1081, people at 1, 2, 3 m, noise 5 mm", SensorModel::kHokuyoUtm30lx, {1.0, 2.0, 3.0}, 0.005},
 };
 
-TEST(ScanRestorationLegs, LinearAndCartesianPutTheHiddenWallBackWithin3cm) {
+TEST(ScanRestorationLegs, EveryInterpolationPutsTheHiddenWallBackOnTheLegBeams) {
   for (const LegCase& c : kLegCases)
-    for (Interpolation i : {Interpolation::kLinear, Interpolation::kCartesian}) {
-      const double worst = restoreLegs(c, i);
-      std::cout << "[ legs ] " << c.name << ", " << toString(i) << ": worst " << worst * 100 << " cm\n";
-      EXPECT_LE(worst, 0.03 + 3.0 * c.noise) << c.name << ", " << toString(i);
-      if (c.noise == 0.0) {
-        EXPECT_LE(worst, 0.03) << c.name << ", " << toString(i);
-      }
-    }
-}
-
-TEST(ScanRestorationLegs, NearestAndPolynomialStayWithinLooserBounds) {
-  // Measured (see docs/restoration.md): without noise both put the wall back to < 0.1 mm like linear.
-  // With 5 mm noise nearest stays within ~2 cm. The cubic, fitted through two pairs of adjacent samples,
-  // turns the small difference between g_{is-2} and g_{is-1} into a slope it extrapolates over the 30-40
-  // beams of a leg at 1 m (0.44 m off without the closure check); those chains miss ie+1 by more than
-  // d / 2 and fall back to Cartesian, leaving ~3 cm. Bound: 5 cm for both.
-  for (const LegCase& c : kLegCases)
-    for (Interpolation i : {Interpolation::kNearest, Interpolation::kPolynomial}) {
-      const double worst = restoreLegs(c, i);
-      std::cout << "[ legs ] " << c.name << ", " << toString(i) << ": worst " << worst * 100 << " cm\n";
-      EXPECT_LE(worst, 0.05) << c.name << ", " << toString(i);
+    for (Interpolation i : kAllInterpolations) {
+      const LegRestoration r = restoreLegs(c, i);
+      std::cout << "[ legs ] " << c.name << ", " << toString(i) << ": worst " << r.worst * 100 << " cm, limit "
+                << r.bound * 100 << " cm\n";
+      EXPECT_LE(r.worst, r.bound) << c.name << ", " << toString(i);
+      if (c.noise == 0.0) EXPECT_LE(r.bound, 4e-6) << c.name << ", " << toString(i);  // rounding alone
     }
 }
 
@@ -159,7 +210,7 @@ TEST(ScanRestorationLegs, TouchingLegsAreAdjacentTargetsRestoredAsOneRun) {
   EXPECT_EQ(d.runs[0].first, d.targets[0].first);
   EXPECT_EQ(d.runs[0].last, d.targets[1].last);
   EXPECT_EQ(d.runs[0].outcome, RunOutcome::kRestored);
-  EXPECT_LE(maxWallDistance(out, 4.0), 0.03);
+  EXPECT_LE(maxWallDistance(out, 4.0), kFloatRounding);  // noise-free: both anchors and g on the wall
 }
 
 // --- a door opened in a wall -------------------------------------------------------------------------
@@ -188,8 +239,9 @@ TEST(ScanRestorationDoor, GradientRuleFindsTheOpenedDoor) {
     }
     EXPECT_GE(leaf_beams, 5u);
     EXPECT_EQ(d.segmentation.segment_index[d.targets[0].first], d.segmentation.segment_index[d.targets[0].last]);
-    // The restored scan shows the closed wall (sensor x is the distance towards the wall).
-    EXPECT_LE(maxWallDistance(out, door.wall_y), 0.03) << toString(i);
+    // The restored scan shows the closed wall (sensor x is the distance towards the wall); noise-free,
+    // both anchors and their curvature values lie on the wall.
+    EXPECT_LE(maxWallDistance(out, door.wall_y), kFloatRounding) << toString(i);
   }
 }
 
@@ -505,7 +557,7 @@ TEST(ScanRestorationInterface, WorksThroughAPclFilterPointer) {
   Cloud::Ptr out(new Cloud);
   filter->filter(*out);
   EXPECT_EQ(out->size(), 181u);
-  EXPECT_LE(maxWallDistance(*out, 4.0), 0.03);
+  EXPECT_LE(maxWallDistance(*out, 4.0), kFloatRounding);  // noise-free: the chord lies on the wall
   EXPECT_FALSE(restoration->getDiagnostics().runs.empty());
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include <polarscan/common/angle.h>
@@ -39,13 +40,31 @@ void computeCurvatureFunction(const ScanPoints& points, const ScanSegmentation& 
                               double length_tolerance, CurvatureFunction& out,
                               const std::vector<std::uint8_t>* only = nullptr);
 
-/** \brief The curvature value at point i seen from behind: Eq. (10) run backwards from i inside its
-  * segment (the longest straight chain ending at i), Eq. (11) over that chain, pointing forwards [rad].
-  * NaN when i has no predecessor in its segment. Where a segment ends, g_i of Eq. (11) only spans the
-  * one or two points left before the end (g_N = g_{N-1}) and is noise; this is the tangent of the
-  * static surface arriving at i. `curvature` must come from computeCurvatureFunction (its arc_length).
+/** \brief A curvature value and the place along the scan it describes.
+  *
+  * Eq. (11)'s g_i is the direction of the chord from point i to point i + v_i. On a smooth surface that
+  * chord is parallel to the tangent near its middle, not at i: on an arc of 22 beams' chord (a wall 4 m
+  * away curving with the scan at 1 deg, U = 1 cm) g_i leads the tangent at i by 11 deg. Section 3.4
+  * interpolates g between the places the values describe, so each value carries its chord's middle.
   */
-double backwardCurvature(const ScanPoints& points, const ScanSegmentation& segmentation,
-                         const CurvatureFunction& curvature, double length_tolerance, std::size_t i);
+struct CurvatureSample {
+  double value = std::numeric_limits<double>::quiet_NaN();  ///< g [rad, (-pi, pi]]; NaN where undefined
+  double position = 0.0;                                     ///< middle of its chord [beams]
+};
+
+/** \brief g_i of Eq. (11) at the middle of its chord, i + v_i / 2 [beams]; at the last point of a segment
+  * (g_N = g_{N-1}) the chord of point N-1. Value NaN where g_i is undefined. */
+CurvatureSample forwardCurvature(const ScanSegmentation& segmentation, const CurvatureFunction& curvature,
+                                 std::size_t i);
+
+/** \brief The curvature value at point i seen from behind: Eq. (10) run backwards from i inside its
+  * segment (the longest straight chain w..i), Eq. (11) over that chain, pointing forwards [rad], placed
+  * at (w + i) / 2 [beams]. Value NaN when i has no predecessor in its segment. Where a segment ends, g_i of
+  * Eq. (11) only spans the one or two points left before the end (g_N = g_{N-1}) and is noise; this is the
+  * tangent of the static surface arriving at i. `curvature` must come from computeCurvatureFunction (its
+  * arc_length).
+  */
+CurvatureSample backwardCurvature(const ScanPoints& points, const ScanSegmentation& segmentation,
+                                  const CurvatureFunction& curvature, double length_tolerance, std::size_t i);
 
 }  // namespace polarscan

@@ -25,13 +25,16 @@ Interpolation parseInterpolation(const std::string& name);
 /** \brief "linear", "nearest", "polynomial" or "cartesian". */
 const char* toString(Interpolation interpolation);
 
-/** \brief Eq. (15): g^res_j on the line from (is-1, g_left) to (ie+1, g_right) [rad].
-  * The difference g_right - g_left is wrapped to (-pi, pi] (the shorter turn). */
-double linearCurvature(double g_left, double g_right, std::size_t j, std::size_t is, std::size_t ie);
+/** \brief Eq. (15): g^res at `position` [beams] on the line through the two samples [rad]. The paper
+  * places g_{is-1} at is-1 and g_{ie+1} at ie+1; we place each where its chord's middle is
+  * (CurvatureSample), which makes the line exact on an arc the scan sweeps at a constant rate. The
+  * difference g_right - g_left is wrapped to (-pi, pi] (the shorter turn). */
+double linearCurvature(const CurvatureSample& left, const CurvatureSample& right, double position);
 
-/** \brief Section 3.4.2: g_left on the left half of is..ie, g_right on the right half [rad]; the middle
-  * point of an odd run (equally near both) takes g_left. */
-double nearestCurvature(double g_left, double g_right, std::size_t j, std::size_t is, std::size_t ie);
+/** \brief Section 3.4.2: the direction of step k of the l + 1 steps from is-1 to ie+1 [rad]: g_left
+  * while the step's middle k + 1/2 lies in the left half of the run (k + 1/2 <= (l + 1) / 2), else
+  * g_right. The steps split evenly, so a corner hidden in the middle of the run comes back as a corner. */
+double nearestCurvature(double g_left, double g_right, std::size_t k, std::size_t l);
 
 /** \brief Eq. (20): the cubic a3 t^3 + a2 t^2 + a1 t + a0 through four samples (t_k, g_k), solved by
   * LU with partial pivoting (the Vandermonde matrix is never inverted). Returns (a3, a2, a1, a0).
@@ -44,8 +47,9 @@ Eigen::Vector2d cartesianLinear(const Eigen::Vector2d& left, const Eigen::Vector
 
 /** \brief Eqs. (16)-(18): rebuilds the l points of a target from restored curvature values.
   *
-  * `directions` holds g^res_{is-1}, ..., g^res_{ie} (l + 1 values); point k is point k-1 moved by the
-  * step along g^res_{k-1}. The paper's step d / l_d makes the l-th point (beam ie) land where beam ie+1
+  * `directions` holds the l + 1 step directions from is-1 to ie+1 [rad]; point k is point k-1 moved by
+  * the step along directions[k-1]. The paper's Eq. (17) steps along g^res_{k-1}; restoreRun evaluates
+  * g^res at the step's middle, k - 1/2, where a chord of the surface is parallel to the tangent. The paper's step d / l_d makes the l-th point (beam ie) land where beam ie+1
   * is on a straight wall, one step short of the gaps there are (l + 1 gaps between is-1 and ie+1); we use
   * d / (l + 1), so a straight chain ends exactly on `right`. For curved g^res the chain's virtual end
   * (one step past ie) still misses `right`; the chain is then mapped by the similarity (rotation and
@@ -87,7 +91,9 @@ struct RunRestoration {
   * The curvature values on the left (g_{is-1}, and g_{is-2} for the polynomial) are backwardCurvature():
   * Eq. (11) looks forwards, and forwards from is-1 lies the end of its segment (or the turn into a door),
   * so g_{is-1} would span one or two points. On the right g_{ie+1}, g_{ie+2} of Eq. (11) look along the
-  * static surface and are used as they are. A side without a backward value takes g of Eq. (11).
+  * static surface and are used as they are (forwardCurvature). A side without a backward value takes g
+  * of Eq. (11). Every value sits at its chord's middle (CurvatureSample) and each step direction is
+  * evaluated at the step's middle.
   * `out` receives ie - is + 1 points; `scratch` is reused to avoid allocations. */
 RunRestoration restoreRun(const RunContext& context, std::size_t is, std::size_t ie, Interpolation method,
                           std::vector<double>& scratch, Eigen::Vector2d* out);
