@@ -515,13 +515,18 @@ TEST_F(CliTest, MainJobPrintsEveryRelationAndMethodBesideTheTruth) {
 // --- restore ---------------------------------------------------------------------------------------
 
 /** \brief A wall 2 m ahead with a person's leg (a 7 cm half-width bump at 1.2 m) in front of it. */
-std::vector<double> occludedWall(std::size_t beams, double increment) {
+/** Half the bearing span of the person in occludedWall() [rad]: 0.14 rad covers 8 beams of 1 deg, inside
+  * the paper's Eq. (13) bounds c1 N = 6.3 and c2 N = 11.2 at 181 beams, so the person is a target. */
+constexpr double kPersonHalfSpan = 0.07;
+
+/** The wall x = 2 m seen over 181 beams of 1 deg from -90 deg, a person at 1.2 m around bearing 0.2 rad. */
+std::vector<double> occludedWall(std::size_t beams, double increment, bool person = true) {
   std::vector<double> ranges(beams);
   for (std::size_t i = 0; i < beams; ++i) {
     const double b = -M_PI / 2 + static_cast<double>(i) * increment;
     ranges[i] = std::abs(std::cos(b)) > 0.3 ? 2.0 / std::cos(b) : std::nan("");
     if (ranges[i] > 8.0) ranges[i] = std::nan("");
-    if (std::abs(b - 0.2) < 0.06) ranges[i] = 1.2;
+    if (person && std::abs(b - 0.2) < kPersonHalfSpan) ranges[i] = 1.2;
   }
   return ranges;
 }
@@ -529,15 +534,26 @@ std::vector<double> occludedWall(std::size_t beams, double increment) {
 TEST_F(CliTest, RestoreWritesScanWithSameBeamsAndSvg) {
   const std::size_t beams = 181;
   const double increment = M_PI / 180;
-  writeFile(dir_ / "in.pcd", scanPcd(occludedWall(beams, increment), -M_PI / 2, increment));
+  const std::vector<double> with_person = occludedWall(beams, increment);
+  const std::vector<double> wall = occludedWall(beams, increment, false);
+  writeFile(dir_ / "in.pcd", scanPcd(with_person, -M_PI / 2, increment));
   for (const std::string options : {"", "--interpolation cartesian --segmentation distance", "--interpolation polynomial"}) {
     const CliResult r = run("restore " + path("in.pcd") + " " + path("out.pcd") + " --svg " + path("fig.svg") + " " + options);
     ASSERT_EQ(r.status, 0) << options << ": " << r.err;
     pcl::PointCloud<pcl::PointXYZ> cloud;
     const auto geometry = polarscan::io::loadScanPCD(path("out.pcd"), cloud);
     EXPECT_EQ(geometry.beam_count, beams);
-    EXPECT_EQ(cloud.size(), beams);
-    EXPECT_NE(r.out.find("target"), std::string::npos) << r.out;
+    ASSERT_EQ(cloud.size(), beams);
+    // The person's 8 beams are one size target (Eq. 13), restored onto the wall: on a straight wall every
+    // interpolation is exact up to the PCD's text precision (1e-4 m is generous for 8 digits); every other
+    // beam keeps its measurement.
+    EXPECT_NE(r.out.find("targets 1\n"), std::string::npos) << options << ": " << r.out;
+    EXPECT_NE(r.out.find("restored points 8\n"), std::string::npos) << options << ": " << r.out;
+    for (std::size_t i = 0; i < beams; ++i) {
+      if (std::isnan(wall[i])) continue;
+      EXPECT_NEAR(std::hypot(cloud[i].x, cloud[i].y), wall[i], 1e-4)
+          << options << ": beam " << i << (with_person[i] != wall[i] ? " (person)" : "");
+    }
     const std::string svg = readFile(dir_ / "fig.svg");
     EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
     EXPECT_NE(svg.find("</svg>"), std::string::npos);
@@ -547,16 +563,12 @@ TEST_F(CliTest, RestoreWritesScanWithSameBeamsAndSvg) {
 }
 
 TEST_F(CliTest, RestoreMovedTargetsPutsTheWallBackBehindThePerson) {
-  // IN: the wall x = 2 m with a person at 1.2 m in front of it (bearings 0.2 +- 0.06 rad); OTHER: the same
+  // IN: the wall x = 2 m with a person at 1.2 m in front of it (bearings 0.2 +- 0.07 rad); OTHER: the same
   // place a moment later, the person gone. The person's beams are the moved targets, restored onto the wall.
   const std::size_t beams = 181;
   const double increment = M_PI / 180;
   const std::vector<double> with_person = occludedWall(beams, increment);
-  std::vector<double> wall = with_person;
-  for (std::size_t i = 0; i < beams; ++i) {
-    const double b = -M_PI / 2 + static_cast<double>(i) * increment;
-    if (std::abs(b - 0.2) < 0.06) wall[i] = 2.0 / std::cos(b);
-  }
+  const std::vector<double> wall = occludedWall(beams, increment, false);
   writeFile(dir_ / "in.pcd", scanPcd(with_person, -M_PI / 2, increment));
   writeFile(dir_ / "other.pcd", scanPcd(wall, -M_PI / 2, increment));
   const CliResult r = run("restore " + path("in.pcd") + " " + path("out.pcd") + " --targets moved --other " +

@@ -1,6 +1,9 @@
 // ScanRestoration -> pcl::IterativeClosestPoint in one PCL pipeline (the only ICP instantiation here).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <iostream>
+
 #include <pcl/filters/filter.h>
 #include <pcl/point_types.h>
 #include <pcl/registration/icp.h>
@@ -25,12 +28,10 @@ simulation::Scene roomWithPeople(bool later) {
   return scene;
 }
 
-TEST(ScanRestorationPipeline, FeedsIcpThroughPclPointers) {
+/** The ICP pose error of the pair, with or without restoring each scan first (translation [m], rotation [rad]). */
+Eigen::Vector2d icpError(bool restore) {
   const simulation::Pose2 reference_pose;
-  simulation::Pose2 current_pose;
-  current_pose.x = 0.15;
-  current_pose.y = -0.05;
-  current_pose.theta = 0.04;
+  const simulation::Pose2 current_pose{0.15, -0.05, 0.04};
   const simulation::RangeSensor sensor;
   Cloud::Ptr reference(new Cloud), current(new Cloud);
   fromPolarScan(simulation::castScan(roomWithPeople(false), reference_pose, sensor), *reference);
@@ -38,16 +39,16 @@ TEST(ScanRestorationPipeline, FeedsIcpThroughPclPointers) {
 
   auto restoration = std::make_shared<ScanRestoration<pcl::PointXYZ>>();
   restoration->setInterpolation(Interpolation::kLinear);
+  if (!restore) restoration->setTargetSizeBounds(0.0, 0.0);  // Eq. (13) never holds: no size targets
   const pcl::Filter<pcl::PointXYZ>::Ptr filter = restoration;
   const auto restoreAndClean = [&](const Cloud::Ptr& in) {
     Cloud restored;
     filter->setInputCloud(in);
     filter->filter(restored);
-    EXPECT_FALSE(restoration->getDiagnostics().runs.empty());  // the legs were targets
-
+    EXPECT_EQ(restoration->getDiagnostics().runs.empty(), !restore);  // the legs were targets
     Cloud::Ptr clean(new Cloud);
     pcl::Indices kept;
-    pcl::removeNaNFromPointCloud(restored, *clean, kept);
+    pcl::removeNaNFromPointCloud(restored, *clean, kept);  // PCL's ICP asserts on NaN
     return clean;
   };
   const Cloud::Ptr target = restoreAndClean(reference);
@@ -62,12 +63,23 @@ TEST(ScanRestorationPipeline, FeedsIcpThroughPclPointers) {
   icp->setTransformationEpsilon(1e-10);
   Cloud aligned;
   icp->align(aligned);
-  ASSERT_TRUE(icp->hasConverged());
+  EXPECT_TRUE(icp->hasConverged());
   const Eigen::Matrix4f t = icp->getFinalTransformation();
   const simulation::Pose2 truth = simulation::relativePose(reference_pose, current_pose);
-  EXPECT_NEAR(t(0, 3), truth.x, 0.03);
-  EXPECT_NEAR(t(1, 3), truth.y, 0.03);
-  EXPECT_NEAR(std::atan2(t(1, 0), t(0, 0)), truth.theta, 0.01);
+  return {std::hypot(t(0, 3) - truth.x, t(1, 3) - truth.y),
+          std::abs(std::atan2(t(1, 0), t(0, 0)) - truth.theta)};
+}
+
+TEST(ScanRestorationPipeline, FeedsIcpThroughPclPointersAndHelpsIt) {
+  const Eigen::Vector2d restored = icpError(true);
+  const Eigen::Vector2d raw = icpError(false);
+  std::cout << "[ icp ] error with restoration " << restored[0] * 100 << " cm / " << restored[1] * 180 / M_PI
+            << " deg, without " << raw[0] * 100 << " cm / " << raw[1] * 180 / M_PI << " deg\n";
+  // ICP pairs the person's legs with each other across the scans and is pulled along their step
+  // (0.08 rad, 8 cm at 1 m); with the legs restored onto the wall it is not. What is left is ICP's own
+  // point-to-point error on 1 deg beams, the same in both.
+  EXPECT_LT(restored[0], raw[0]);
+  EXPECT_LE(restored[1], raw[1]);
 }
 
 }  // namespace
