@@ -1,4 +1,10 @@
 // PolarScanMatching end to end on ray-cast scenes: convergence, failures, covariance, PCL integration.
+//
+// Tolerances: a noise-free match is held to 5 mm / 0.1 deg, PSM's acceptance (the foundation issue):
+// least squares over ~150 exact returns leaves only the projection's linear interpolation between beams
+// (the chord of 1 deg at 5 m misses the wall by under 0.2 mm) and the stop rule's 1 mm / 0.01 deg
+// steps. With 1 cm range noise, 1 cm / 0.25 deg: the fit's own standard error is 1 cm / sqrt(150) ~ 1 mm,
+// and the rest is the robust weights' bias on the noisy corners, a few mm.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -117,7 +123,11 @@ INSTANTIATE_TEST_SUITE_P(Scenes, PsmConvergence,
 
 TEST(PsmConvergenceVariants, ReferenceRowsAndParabolaConvergeInARoomWithTheirKnownBias) {
   // The reference implementation's Eq. (4) rows and parabolic refinement: converges, but the lopsided
-  // orientation error function leaves a bias of a few tenths of a degree (measured ~0.2 deg here).
+  // orientation error function biases the parabola's vertex. The vertex of a parabola through three
+  // samples whose middle one is the smallest lies within half a sample step of it: with 1 deg beams the
+  // orientation is held to 0.5 deg, not to the 0.1 deg of the least-squares refinement. That rotation,
+  // at the 1-2 m lever of the room's walls about the scans' centre, moves the translation by up to
+  // 0.0087 rad x 1.2 m ~ 1 cm: bound 1 cm.
   MatchSetup setup;
   setup.configure = true;
   setup.config.matching.translation_jacobian = PsmTranslationJacobian::kBearing;
@@ -126,7 +136,7 @@ TEST(PsmConvergenceVariants, ReferenceRowsAndParabolaConvergeInARoomWithTheirKno
     const Outcome o = runPsm(room(), {0, 0, 0}, {0.3, 0.2, deg(5)}, offset, setup);
     EXPECT_TRUE(o.converged) << o;
     EXPECT_LT(o.translationError(), 0.01) << o;
-    EXPECT_LT(o.rotationError(), deg(0.3)) << o;
+    EXPECT_LT(o.rotationError(), deg(0.5)) << o;
   }
 }
 

@@ -36,6 +36,9 @@ TEST(PsmVsIcp, SameConventionThroughTheRegistrationInterface) {
     ASSERT_TRUE(method->hasConverged()) << method->getClassName();
     const Pose2 e = matrixPose(method->getFinalTransformation());
     // Both map the source (current scan) into the target (reference) frame: the current sensor's pose.
+    // Held to 2 cm / 0.5 deg, what point-to-point ICP can reach on 1 deg beams in a room: its pairs
+    // are the nearest points, up to half a beam gap apart (at 5 m, 4.4 cm / 2), a bias that does not
+    // cancel on the unevenly seen walls; PSM does better (5 mm / 0.1 deg in test_psm_matching.cpp).
     EXPECT_NEAR(e.x, truth.x, 0.02) << method->getClassName();
     EXPECT_NEAR(e.y, truth.y, 0.02) << method->getClassName();
     EXPECT_NEAR(e.theta, truth.theta, deg(0.5)) << method->getClassName();

@@ -35,6 +35,8 @@ TEST(PortableRandom, RangesAndMoments) {
     sum += z;
     sum2 += z * z;
   }
+  // Standard errors over n = 20000 draws: 1 / sqrt(n) = 0.0071 for the mean, sqrt(2 / n) = 0.01 for the
+  // second moment; 0.05 is 7 and 5 of them, so only a wrong distribution fails.
   EXPECT_NEAR(sum / n, 0.0, 0.05);
   EXPECT_NEAR(sum2 / n, 1.0, 0.05);
 }
