@@ -180,6 +180,9 @@ TEST(LoadRelationPairs, OnTheBundledMitCsailExtractPsmAndThePipelineBeatOdometry
     EXPECT_EQ(summaries[k].converged, summaries[k].pairs) << summaries[k].method;
     EXPECT_LT(summaries[k].mean_translation, odometry.mean_translation) << summaries[k].method;
     EXPECT_LT(summaries[k].mean_rotation, odometry.mean_rotation) << summaries[k].method;
+    // The stated bound: on average a match lies inside the evaluation's success radius, 5 cm / 1 deg.
+    EXPECT_LT(summaries[k].mean_translation, 0.05) << summaries[k].method;
+    EXPECT_LT(summaries[k].mean_rotation, 1.0 * M_PI / 180.0) << summaries[k].method;
   }
 }
 

@@ -48,6 +48,7 @@ TEST_P(RunnerOnStaticRoom, RecoversASmallMotion) {
   ASSERT_TRUE(out.converged) << out.reason;
   EXPECT_TRUE(out.reason.empty());
   const PoseError e = poseError(out.pose, {t.x, t.y, t.theta});
+  // Every method, ICP and NDT included, must count as a success of the evaluation: 5 cm and 1 deg.
   EXPECT_LT(e.translation, 0.05) << GetParam() << " pose " << out.pose.transpose();
   EXPECT_LT(e.rotation, 1.0 * M_PI / 180.0) << GetParam() << " pose " << out.pose.transpose();
   EXPECT_GT(out.iterations, 0);

@@ -162,7 +162,9 @@ TEST(RobustScanMatching, GoesWherePclIcpGoesAndRunsIcpInside) {
   const Eigen::Matrix4f pose = align(*registration, pair);
   ASSERT_TRUE(registration->hasConverged()) << robust_icp->getFailureMessage();
   EXPECT_GE(robust_icp->getRematchCount(), 1);
-  // ICP from a zero guess 0.3 m / 6 deg away: the pipeline ends within ICP's own accuracy of the truth.
+  // ICP from a zero guess 0.3 m / 6 deg away: the pipeline ends within the evaluation's second success
+  // ring (10 cm / 2 deg), where point-to-point ICP on 1 deg beams in a crowded hall lands; the first ring
+  // is PSM's (the test above).
   EXPECT_LT(translationError(pose, pair.truth), 0.1);
   EXPECT_LT(rotationError(pose, pair.truth), 2.0 * test::kDeg);
 }
@@ -187,7 +189,8 @@ TEST(RobustScanMatching, RestoreHandlingPutsTheWallBackBehindTheLegs) {
     for (std::size_t i = t.first; i <= t.last; ++i) {
       const Point& p = robust.getCleanedTarget().points[i];
       ASSERT_TRUE(std::isfinite(p.x)) << "beam " << i << " was removed, not restored";
-      EXPECT_NEAR(std::hypot(p.x, p.y), empty.ranges[i], 1e-3) << "beam " << i;
+      // Float rounding: half an ulp of a coordinate below 16 m, 9.5e-7 m, four of them ~ 4e-6 m.
+      EXPECT_NEAR(std::hypot(p.x, p.y), empty.ranges[i], 4e-6) << "beam " << i;
     }
 }
 
