@@ -1,5 +1,7 @@
 #include "json_writer.h"
 
+#include <charconv>
+
 #include <cmath>
 #include <cstdio>
 
@@ -36,9 +38,8 @@ JsonObject& JsonObject::add(const std::string& key, const std::string& json) {
 
 JsonObject& JsonObject::addNumber(const std::string& key, double value) {
   if (!std::isfinite(value)) return add(key, "null");
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", value);
-  return add(key, buf);
+  char buf[32];  // the shortest text that reads back to the same double
+  return add(key, std::string(buf, std::to_chars(buf, buf + sizeof buf, value).ptr));
 }
 
 JsonObject& JsonObject::addInteger(const std::string& key, std::int64_t value) { return add(key, std::to_string(value)); }

@@ -9,7 +9,7 @@ namespace apps {
 /** \brief Builds one JSON object on a single line, keys in insertion order (what `--json` prints). */
 class JsonObject {
  public:
-  /** \brief A number printed with 9 significant digits; NaN and infinities become null. */
+  /** \brief A number in the shortest form that reads back to the same double; NaN and infinities become null. */
   JsonObject& addNumber(const std::string& key, double value);
   JsonObject& addInteger(const std::string& key, std::int64_t value);
   JsonObject& addBool(const std::string& key, bool value);

@@ -93,7 +93,8 @@ fi
 
 # 4. Benchmarks (Google Benchmark; ratios against PCL ICP measured in the same run).
 if [ "${1:-}" != "--no-bench" ]; then
-  for b in psm_bench restoration_bench robust_bench matrix_bench; do
+  for b in psm_bench restoration_bench robust_bench matrix_bench python_bench; do
+    [ "$b" != python_bench ] || [ -x build/bench/python_bench ] || continue  # only with the Python module
     run "build/bench/$b" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true --benchmark_color=false |
       sed 's/\x1b\[[0-9;]*m//g' >"$out/$b.txt"  # some of the benches print colour codes regardless
   done

@@ -214,12 +214,10 @@ int runEval(const std::vector<std::string>& args) {
       ("methods", po::value<std::string>(),
        "comma-separated methods; default psm,psm+linear,psm+nearest,psm+polynomial,psm+cartesian,icp,icp+linear")
       ("limit", po::value<std::size_t>()->default_value(0), "use only the first N pairs (0: all)")
-      ("c1", po::value<double>(), "restoration: smallest target segment, fraction of the beams (default 0.035)")
-      ("c2", po::value<double>(), "restoration: largest target segment, fraction of the beams (default 0.062)")
       ("json", po::bool_switch(), "print one JSON object instead of the table")
       ("per-pair", po::value<std::string>(),
        "write a TSV: id method x y theta converged match_us restore_us err_t err_theta [m, rad, us]");
-  addMatcherOptions(cl);
+  addMatcherOptions(cl, {"interpolation"});  // the methods' interpolation
   if (!cl.parse(args)) return kExitOk;
 
   std::vector<evaluation::Method> methods;
@@ -237,14 +235,6 @@ int runEval(const std::vector<std::string>& args) {
   evaluation::EvaluationOptions options;
   options.include_guess_row = set.guess_row;
   applyMatcherOptions(cl, options.matcher);
-  auto& targets = options.matcher.restoration.targets;
-  if (cl.has("c1")) targets.c1 = cl.get<double>("c1");
-  if (cl.has("c2")) targets.c2 = cl.get<double>("c2");
-  try {
-    targets.validate();
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--c1/--c2: ") + e.what());
-  }
   options.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total); };
   const auto results = evaluation::evaluateMethods(set.pairs, methods, options);
   const auto summaries = evaluation::summarizeByMethod(results, set.mode == "pairs");

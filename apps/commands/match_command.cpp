@@ -90,7 +90,7 @@ std::string jsonOutcome(const evaluation::Method& method, const evaluation::Matc
 int runMatch(const std::vector<std::string>& args) {
   CommandLine cl("match",
                  "REF CUR [--method psm|icp|icp2d|ndt2d] [--guess x,y,theta] [--restore INTERP] [--targets paper|moved] "
-                 "[--max-range M] [--sensor S] [--json]",
+                 "[--max-range M] [--sensor S] [--config FILE] [--PARAMETER VALUE] [--json]",
                  "Matches scan CUR against scan REF and prints the pose of CUR's sensor in REF's frame (x, y in\n"
                  "metres, theta in radians), whether the match converged, the iterations and the match time.\n"
                  "Exit status: 0 converged, 1 not converged, 2 bad input or usage.");
@@ -108,7 +108,7 @@ int runMatch(const std::vector<std::string>& args) {
        "first match; removed, or restored with --restore) or paper (Eqs. 13-14, each scan on its own)")
       ("json", po::bool_switch(), "print one JSON object: method x y theta converged iterations match_us "
                                   "(+ reason on failure, + restore restore_us with --restore, + targets)");
-  addMatcherOptions(cl);
+  addMatcherOptions(cl, {"interpolation"});  // the method's interpolation (--restore)
   if (!cl.parse(args)) return kExitOk;
 
   const evaluation::Method method = matchMethod(cl);

@@ -7,10 +7,12 @@
 
 #include <polarscan/filters/scan_restoration.h>
 #include <polarscan/io/scan_pcd.h>
+#include <polarscan/registration/polar_scan_matching.h>
 #include <polarscan/robust/robust_scan_matching.h>
 
 #include "cli_options.h"
 #include "command_registry.h"
+#include "matcher_options.h"
 #include "scan_files.h"
 #include "svg_writer.h"
 
@@ -24,28 +26,11 @@ using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 
 Eigen::Vector2d xy(const pcl::PointXYZ& p) { return {p.x, p.y}; }
 
-/** \brief The filter as the options set it. \throws UsageError naming a bad option value. */
-ScanRestoration<pcl::PointXYZ> restorationFilter(const CommandLine& cl, const ScanGeometry& geometry) {
+/** \brief The filter with `parameters` on `geometry`. \throws UsageError naming a parameter out of range. */
+ScanRestoration<pcl::PointXYZ> restorationFilter(const RestorationParameters& parameters, const ScanGeometry& geometry) {
   ScanRestoration<pcl::PointXYZ> filter;
-  try {
-    filter.setInterpolation(parseInterpolation(cl.get<std::string>("interpolation")));
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--interpolation: ") + e.what());
-  }
-  try {
-    filter.setSegmentation(parseSegmentationMethod(cl.get<std::string>("segmentation")));
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--segmentation: ") + e.what());
-  }
+  filter.setParameters(parameters);
   filter.setScanGeometry(geometry);
-  if (cl.has("lambda")) filter.setBreakpointAngle(cl.get<double>("lambda") * M_PI / 180.0);
-  if (cl.has("sigma")) filter.setRangeNoise(cl.get<double>("sigma"));
-  if (cl.has("distance")) filter.setBreakpointDistance(cl.get<double>("distance"));
-  if (cl.has("c1") || cl.has("c2"))
-    filter.setTargetSizeBounds(cl.has("c1") ? cl.get<double>("c1") : filter.getMinTargetFraction(),
-                               cl.has("c2") ? cl.get<double>("c2") : filter.getMaxTargetFraction());
-  if (cl.has("gradient")) filter.setGradientThreshold(cl.get<double>("gradient") * M_PI / 180.0);
-  filter.setResampleToBearingGrid(!cl.get<bool>("off-grid"));
   try {
     filter.getParameters().validate(geometry.angle_increment);
   } catch (const std::invalid_argument& e) {
@@ -130,7 +115,7 @@ void drawFigure(const std::string& path, const std::string& title, const Cloud& 
 
 int runRestore(const std::vector<std::string>& args) {
   CommandLine cl("restore", "IN.pcd OUT.pcd [--interpolation linear|nearest|polynomial|cartesian] "
-                            "[--segmentation abd|distance] [--targets paper|moved --other OTHER.pcd] [--svg FIG.svg]",
+                            "[--segmentation abd|distance] [--targets paper|moved --other OTHER.pcd] [--svg FIG.svg] [--config FILE] [--PARAMETER VALUE]",
                  "Restores the parts of a scan hidden by moving obstacles (Lee, Lee & Lee 2013): segments the scan,\n"
                  "computes its curvature function, picks restoration targets (small segments, Eq. 13, and runs\n"
                  "between curvature-gradient peaks, Eq. 14) and interpolates them. Writes the restored scan (same\n"
@@ -141,26 +126,17 @@ int runRestore(const std::vector<std::string>& args) {
   cl.positional("IN.pcd", "scan to restore (PCD, one point per beam, NaN for no return)")
       .positional("OUT.pcd", "restored scan to write");
   cl.options()
-      ("interpolation", po::value<std::string>()->default_value("linear"),
-       "linear | nearest | polynomial (in the curvature function) | cartesian (Section 3.4)")
-      ("segmentation", po::value<std::string>()->default_value("abd"),
-       "abd (adaptive breakpoints, Eqs. 6-9) | distance (fixed threshold, Eq. 5)")
       ("svg", po::value<std::string>(), "also draw the scan, its segments, breakpoints, targets and restored points")
       ("binary", po::bool_switch(), "write OUT.pcd as binary PCD (default ASCII)")
-      ("lambda", po::value<double>(), "ABD angle lambda [deg] (default 10)")
-      ("sigma", po::value<double>(), "ABD range noise sigma [m] (default 0.01)")
-      ("distance", po::value<double>(), "distance threshold D of Eq. 5 [m] (default 0.1)")
-      ("c1", po::value<double>(), "smallest target segment, fraction of the beams (default 0.035)")
-      ("c2", po::value<double>(), "largest target segment, fraction of the beams (default 0.062)")
-      ("gradient", po::value<double>(), "curvature-gradient threshold p [deg] (default 30)")
       ("targets", po::value<std::string>()->default_value("paper"),
        "paper (Eqs. 13-14, this scan alone) | moved (what --other saw through, after matching it)")
       ("other", po::value<std::string>(), "with --targets moved: another scan of the same place (PCD)")
       ("guess", po::value<std::string>()->default_value("0,0,0"),
-       "with --targets moved: pose of OTHER's sensor in IN's frame to match from, x,y,theta [m,m,rad]")
-      ("off-grid", po::bool_switch(), "keep restored points where the interpolation puts them instead of on the "
-                                      "scan's bearings (PSM needs them on the bearings)");
+       "with --targets moved: pose of OTHER's sensor in IN's frame to match from, x,y,theta [m,m,rad]");
+  addMatcherOptions(cl);
   if (!cl.parse(args)) return kExitOk;
+  evaluation::MatcherConfig config;
+  applyMatcherOptions(cl, config);
 
   const std::string in_path = cl.get<std::string>("IN.pcd");
   const std::string out_path = cl.get<std::string>("OUT.pcd");
@@ -169,7 +145,7 @@ int runRestore(const std::vector<std::string>& args) {
   if (targets == "moved" && !cl.has("other")) throw UsageError("--targets moved needs --other OTHER.pcd");
   if (targets == "paper" && cl.has("other")) throw UsageError("--other is used only with --targets moved");
   const ScanFile in = loadScanFile(in_path, "IN.pcd");
-  ScanRestoration<pcl::PointXYZ> filter = restorationFilter(cl, in.geometry);
+  ScanRestoration<pcl::PointXYZ> filter = restorationFilter(config.restoration, in.geometry);
   Cloud::Ptr input(new Cloud(in.cloud));
   Cloud output;
   RobustScanMatching<pcl::PointXYZ, pcl::PointXYZ> robust;
@@ -178,10 +154,14 @@ int runRestore(const std::vector<std::string>& args) {
   if (targets == "moved") {
     const ScanFile other = loadScanFile(cl.get<std::string>("other"), "--other");
     const auto guess = parsePose(cl.get<std::string>("guess"), "--guess");
-    RobustMatchingConfig config;
-    config.handling = MovedTargetHandling::kRestore;
-    config.restoration = filter.getParameters();
-    robust.setConfig(config);
+    RobustMatchingConfig robust_config = config.robust;
+    robust_config.handling = MovedTargetHandling::kRestore;
+    robust_config.restoration = filter.getParameters();
+    robust.setConfig(robust_config);
+    auto psm = std::make_shared<PolarScanMatching<pcl::PointXYZ, pcl::PointXYZ>>();
+    psm->setConfig(config.psm);
+    if (config.psm_sensor) psm->setSensorPreset(*config.psm_sensor);
+    robust.setMatcher(psm);
     robust.setTargetScanGeometry(in.geometry);
     robust.setSourceScanGeometry(other.geometry);
     robust.setInputTarget(input);
@@ -205,8 +185,8 @@ int runRestore(const std::vector<std::string>& args) {
   printReport(*diagnostics, in.geometry);
   if (cl.has("svg")) {
     drawFigure(cl.get<std::string>("svg"),
-               in_path + ": " + cl.get<std::string>("interpolation") + " interpolation, " +
-                   cl.get<std::string>("segmentation") + " segmentation, " + targets + " targets",
+               in_path + ": " + toString(config.restoration.interpolation) + " interpolation, " +
+                   toString(config.restoration.segmentation.method) + " segmentation, " + targets + " targets",
                in.cloud, output, *diagnostics, moved);
   }
   std::printf("wrote %s%s\n", out_path.c_str(), cl.has("svg") ? (" and " + cl.get<std::string>("svg")).c_str() : "");

@@ -185,11 +185,12 @@ MatchOutcome MethodRunner::match(const ScanCloud& reference, const ScanCloud& cu
     }
     outcome.pose = planarPose(transform);
     outcome.converged = matcher.hasConverged();
-    if (!outcome.converged) {
-      if (const auto* robust = dynamic_cast<const RobustScanMatching<Point, Point>*>(&matcher))
-        outcome.reason = robust->getFailureMessage();
-      else if (const auto* psm = dynamic_cast<const PolarScanMatching<Point, Point>*>(&matcher))
-        outcome.reason = psm->getFailureMessage();
+    if (const auto* robust = dynamic_cast<const RobustScanMatching<Point, Point>*>(&matcher)) {
+      if (!outcome.converged) outcome.reason = robust->getFailureMessage();
+      outcome.covariance = robust->getCovariance();
+    } else if (const auto* psm = dynamic_cast<const PolarScanMatching<Point, Point>*>(&matcher)) {
+      if (!outcome.converged) outcome.reason = psm->getFailureMessage();
+      outcome.covariance = psm->getCovariance();
     }
     if (!outcome.converged && outcome.reason.empty()) outcome.reason = matcher.getClassName() + " did not converge";
   } catch (const std::exception& e) {

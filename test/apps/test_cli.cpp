@@ -621,4 +621,73 @@ TEST_F(CliTest, RestoreBadInputExitsTwo) {
   EXPECT_FALSE(fs::exists(dir_ / "out.pcd"));
 }
 
+// --- parameters: flags, --config, `polarscan params` (issue 10) ------------------------------------
+
+/** \brief The per-pair TSV without its time columns (match_us, restore_us). */
+std::vector<std::vector<std::string>> withoutTimes(std::vector<std::vector<std::string>> rows) {
+  for (auto& row : rows) row.erase(row.begin() + 6, row.begin() + 8);
+  return rows;
+}
+
+TEST_F(CliTest, ParamsOutputFedBackAsConfigGivesTheSameResults) {
+  const std::string flags = "--sensor lms200-361 --max-range 12 --stop-count 2 --breakpoint-distance 0.2 --c1 0.02";
+  const CliResult params = run("params " + flags);
+  ASSERT_EQ(params.status, 0) << params.err;
+  EXPECT_NE(params.out.find("  max_range: 12 "), std::string::npos) << params.out;
+  EXPECT_NE(params.out.find("  orientation_window: 40 "), std::string::npos) << params.out;  // preset, resolved
+  writeFile(dir_ / "p.yaml", params.out);
+  const CliResult again = run("params --config " + path("p.yaml"));
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(again.out, params.out);
+
+  const std::string data = POLARSCAN_DATA_DIR "/mit-csail/pairs";
+  const std::string pair = data + "/mit-csail_00008_ref.pcd " + data + "/mit-csail_00008_cur.pcd";
+  const CliResult by_flags = run("match " + pair + " --json " + flags);
+  const CliResult by_file = run("match " + pair + " --json --config " + path("p.yaml"));
+  const CliResult by_default = run("match " + pair + " --json");
+  ASSERT_EQ(by_flags.status, 0) << by_flags.err;
+  ASSERT_EQ(by_file.status, 0) << by_file.err;
+  const auto a = parseJson(by_flags.out), b = parseJson(by_file.out), c = parseJson(by_default.out);
+  for (const char* key : {"x", "y", "theta", "converged", "iterations"})
+    EXPECT_EQ(a.get<std::string>(key), b.get<std::string>(key)) << key;
+  EXPECT_NE(a.get<std::string>("x"), c.get<std::string>("x"));  // the parameters did change the match
+
+  ASSERT_EQ(run("eval --pairs " + data + " --methods psm,psm+linear --per-pair " + path("f.tsv") + " " + flags).status, 0);
+  ASSERT_EQ(run("eval --pairs " + data + " --methods psm,psm+linear --per-pair " + path("c.tsv") + " --config " +
+                path("p.yaml")).status, 0);
+  EXPECT_EQ(withoutTimes(readTsv(dir_ / "f.tsv")), withoutTimes(readTsv(dir_ / "c.tsv")));
+}
+
+TEST_F(CliTest, FlagsWinOverTheConfigFile) {
+  writeFile(dir_ / "c.yaml", "psm:\n  max_range: 12\nrestoration:\n  interpolation: cartesian\n");
+  const CliResult r = run("params --config " + path("c.yaml") + " --max-range 20");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("  max_range: 20 "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  interpolation: cartesian "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  orientation_window: 0 "), std::string::npos) << r.out;  // no sensor: preset stays 0
+}
+
+TEST_F(CliTest, BadParametersNameTheKeyUnitAndRange) {
+  writeFile(dir_ / "in.pcd", scanPcd(occludedWall(181, M_PI / 180), -M_PI / 2, M_PI / 180));
+  writeFile(dir_ / "key.yaml", "psm:\n  max_range: 12\n  stop_cout: 2\n");
+  writeFile(dir_ / "value.yaml", "restoration:\n  gradient_threshold: 4\n");
+  const std::string in = path("in.pcd");
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"match " + in + " " + in + " --max-error -1", {"--max-error", "psm.max_error", "unit m", "> 0"}},
+      {"match " + in + " " + in + " --median-window 4", {"--median-window", "unit beams", "odd, 1 to 15"}},
+      {"eval --pairs " POLARSCAN_DATA_DIR "/mit-csail/pairs --stop-rotation x", {"--stop-rotation", "not a number", "unit rad"}},
+      {"restore " + in + " " + path("o.pcd") + " --range-noise -1", {"--range-noise", "unit m", ">= 0"}},
+      {"match " + in + " " + in + " --config " + path("key.yaml"), {"key.yaml:3", "psm.stop_cout", "stop_count"}},
+      {"restore " + in + " " + path("o.pcd") + " --config " + path("value.yaml"),
+       {"value.yaml:2", "restoration.gradient_threshold", "unit rad", "(0, pi]"}},
+      {"params --config " + path("missing.yaml"), {"missing.yaml"}},
+      {"params --sensor kinect", {"--sensor", "utm30lx-181"}}};
+  for (const auto& [command, words] : cases) {
+    const CliResult r = run(command);
+    EXPECT_EQ(r.status, 2) << command;
+    for (const auto& w : words) EXPECT_NE(r.err.find(w), std::string::npos) << command << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "o.pcd"));
+}
+
 }  // namespace

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -34,6 +35,9 @@ struct MatchOutcome {
   double restore_us = 0.0;
   /** \brief Why the match failed; empty when it converged. */
   std::string reason;
+  /** \brief Covariance of (x, y, theta) [m^2, rad^2 and mixed] from PSM and the robust pipeline; NaN for
+    * matchers that report none (ICP, NDT) and for matches that did not run. */
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Constant(std::nan(""));
 };
 
 /** \brief Parameters of pcl::IterativeClosestPoint for the `icp` and `icp2d` methods, chosen for indoor 2D

@@ -1,0 +1,66 @@
+// Python keywords <-> the parameter table (parameters/parameter_table.h), so Python, the CLI and YAML agree.
+#include "keyword_parameters.h"
+
+#include <algorithm>
+
+#include <polarscan/parameters/parameter_table.h>
+
+namespace py = pybind11;
+
+namespace polarscan {
+namespace python {
+
+namespace {
+
+/** The text of a keyword value: bools as true/false, floats in their shortest round-trip form. */
+std::string valueText(const py::handle& value) {
+  if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
+  if (py::isinstance<py::float_>(value)) return parameters::formatDouble(value.cast<double>());
+  if (py::isinstance<py::int_>(value) || py::isinstance<py::str>(value)) return py::str(value);
+  throw py::type_error("expected a number, bool or string, got " + std::string(py::str(value.get_type())));
+}
+
+}  // namespace
+
+evaluation::MatcherConfig configFromKeywords(const py::kwargs& keywords, const std::vector<std::string>& sections) {
+  std::vector<parameters::Assignment> assignments;
+  for (const auto& item : keywords) {
+    const std::string name = py::str(item.first);
+    std::string section;
+    std::string known;
+    for (const auto& s : sections) {
+      for (const parameters::Parameter* p : parameters::sectionParameters(s)) {
+        if (p->name == name) section = s;
+        known += (known.empty() ? "" : ", ") + p->name;
+      }
+    }
+    if (section.empty()) throw py::value_error("unknown keyword '" + name + "' (known: " + known + ")");
+    assignments.push_back({section, name, valueText(item.second), "keyword " + name});
+  }
+  evaluation::MatcherConfig config;
+  try {
+    parameters::applyAssignments(assignments, config);
+  } catch (const parameters::ParameterError& e) {
+    throw py::value_error(e.what());
+  }
+  return config;
+}
+
+std::string parameterDocs(const std::vector<std::string>& sections) {
+  std::string doc = "Keyword parameters (the C++ setters in snake_case; `polarscan params` and --config use the same "
+                    "names):\n";
+  for (const auto& s : sections)
+    for (const parameters::Parameter* p : parameters::sectionParameters(s)) doc += "  " + p->name + ": " + p->describe() + "\n";
+  return doc;
+}
+
+py::dict configDict(const evaluation::MatcherConfig& config, const std::vector<std::string>& sections) {
+  py::dict d;
+  for (const auto& s : sections)
+    for (const parameters::Parameter* p : parameters::sectionParameters(s))
+      if (p->format) d[py::str(p->name)] = p->format(config);
+  return d;
+}
+
+}  // namespace python
+}  // namespace polarscan
