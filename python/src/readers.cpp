@@ -1,9 +1,15 @@
-// polarscan.read_carmen and read_bag: iterators over the scans of CARMEN logs and ROS 1 bags.
+// polarscan.read_carmen, read_bag and read_pcds: iterators over the scans of CARMEN logs, ROS 1 bags and
+// directories of PCD files.
 #include "readers.h"
+
+#include <algorithm>
+#include <filesystem>
 
 #include <pybind11/stl.h>
 
 #include <polarscan/io/carmen_log.h>
+#include <polarscan/io/format_error.h>
+#include <polarscan/io/scan_pcd.h>
 #ifdef POLARSCAN_WITH_ROSBAG
 #include <polarscan/io/rosbag_scans.h>
 #endif
@@ -35,6 +41,30 @@ class CarmenReader {
 
  private:
   io::CarmenLogReader reader_;
+};
+
+/** The *.pcd files of a directory in name order, read one at a time. */
+class PcdReader {
+ public:
+  explicit PcdReader(const std::string& dir) {
+    std::error_code error;
+    for (const auto& entry : std::filesystem::directory_iterator(dir, error))
+      if (entry.is_regular_file() && entry.path().extension() == ".pcd") paths_.push_back(entry.path().string());
+    if (error) throw io::FormatError(dir, 0, "cannot list the directory: " + error.message());
+    std::sort(paths_.begin(), paths_.end());
+  }
+  py::tuple next() {
+    if (next_ == paths_.size()) throw py::stop_iteration();
+    const std::string& path = paths_[next_++];
+    Scan scan;
+    scan.geometry = io::loadScanPCD(path, *scan.cloud);
+    return py::make_tuple(path, scan);
+  }
+  std::size_t size() const { return paths_.size(); }
+
+ private:
+  std::vector<std::string> paths_;
+  std::size_t next_ = 0;
 };
 
 #ifdef POLARSCAN_WITH_ROSBAG
@@ -75,6 +105,13 @@ void bindReaders(py::module_& m) {
   m.def("read_carmen", [](const std::string& path) { return new CarmenReader(path); }, py::arg("path"),
         "Iterates over the messages of a CARMEN log (plain or gzip), one line at a time: for m in read_carmen(p): "
         "m.scan, m.odom. Raises RuntimeError naming the file and line of a malformed message.");
+
+  py::class_<PcdReader>(m, "PcdReader")
+      .def("__iter__", [](py::object self) { return self; })
+      .def("__next__", &PcdReader::next)
+      .def("__len__", &PcdReader::size);
+  m.def("read_pcds", [](const std::string& dir) { return new PcdReader(dir); }, py::arg("dir"),
+        "Iterates over the *.pcd files of a directory in name order, as read_pcd reads them: yields (path, Scan).");
 
 #ifdef POLARSCAN_WITH_ROSBAG
   py::class_<BagReader>(m, "BagReader")

@@ -5,7 +5,7 @@
 namespace polarscan {
 namespace python {
 
-/** \brief Registers read_carmen (CarmenReader) and read_bag (BagReader). */
+/** \brief Registers read_carmen (CarmenReader), read_pcds (PcdReader) and read_bag (BagReader). */
 void bindReaders(pybind11::module_& m);
 
 }  // namespace python

@@ -77,3 +77,14 @@ def test_read_pcd_errors_name_the_file(tmp_path):
     bad.write_text("not a pcd\n")
     with pytest.raises(ValueError, match="bad.pcd"):
         polarscan.read_pcd(str(bad))
+
+
+def test_read_pcds_iterates_over_a_directory_in_name_order(tmp_path):
+    reader = polarscan.read_pcds(str(MIT_PAIRS))
+    assert len(reader) == 16
+    items = list(reader)
+    names = [path.rsplit("/", 1)[1] for path, _ in items]
+    assert names == sorted(names) and names[0] == "mit-csail_00001_cur.pcd"
+    np.testing.assert_array_equal(items[1][1].points, polarscan.read_pcd(str(MIT_PAIRS / names[1])).points)
+    with pytest.raises(polarscan.FormatError, match="no_such_dir"):
+        polarscan.read_pcds(str(tmp_path / "no_such_dir"))
