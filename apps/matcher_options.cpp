@@ -12,10 +12,11 @@ namespace apps {
 
 void addMatcherOptions(CommandLine& cl, const std::vector<std::string>& exclude) {
   cl.options()("config", po::value<std::string>(),
-               "YAML parameter file (sections psm:, restoration:; `polarscan params` writes one); flags win over it");
+               "YAML parameter file (sections psm:, restoration:, robust:; `polarscan params` writes one); flags win over it");
   for (const auto& p : parameters::parameterTable()) {
     if (std::find(exclude.begin(), exclude.end(), p.name) != exclude.end()) continue;
-    const std::string help = (p.section == "psm" ? "PSM " : "restoration ") + p.describe();
+    const std::string help = (p.section == "psm" ? "PSM " : p.section == "robust" ? "robust pipeline " : "restoration ") +
+                             p.describe();
     cl.options()(p.flag().c_str(), po::value<std::string>(), help.c_str());
     if (!p.alias.empty()) cl.options()(p.alias.c_str(), po::value<std::string>(), ("same as --" + p.flag()).c_str());
   }

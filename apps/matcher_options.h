@@ -10,7 +10,7 @@
 namespace polarscan {
 namespace apps {
 
-/** \brief Declares `--config FILE` and one flag per PSM and restoration parameter (parameters/
+/** \brief Declares `--config FILE` and one flag per PSM, restoration and robust-pipeline parameter (parameters/
   * parameter_table.h: --max-range, --sensor, --breakpoint-angle, ...), their older spellings (--psm-settings,
   * --psm-robust-scale, --c1, ...) and --max-motion M,R; the parameters named in `exclude` get no flag. */
 void addMatcherOptions(CommandLine& cl, const std::vector<std::string>& exclude = {});

@@ -1,4 +1,5 @@
-// `polarscan params`: the resolved PSM and restoration parameters as YAML that --config reads back (issue 10).
+// `polarscan params`: the resolved PSM, restoration and robust-pipeline parameters as YAML that --config reads
+// back (issue 10).
 #include <iostream>
 
 #include <polarscan/parameters/parameter_table.h>
@@ -14,7 +15,7 @@ namespace {
 
 int runParams(const std::vector<std::string>& args) {
   CommandLine cl("params", "[--sensor S] [--config FILE] [--PARAMETER VALUE ...]",
-                 "Prints every PSM and restoration parameter as YAML, with its unit, range and meaning: the defaults,\n"
+                 "Prints every PSM, restoration and robust-pipeline parameter as YAML, with its unit, range and meaning: the defaults,\n"
                  "changed by --config FILE and the parameter flags as in match, restore and eval. With --sensor the\n"
                  "sensor-dependent 'preset' fields (0) are filled in from that preset. The output, given back as\n"
                  "--config, gives the same results.");
@@ -28,7 +29,7 @@ int runParams(const std::vector<std::string>& args) {
 
 }  // namespace
 
-POLARSCAN_COMMAND(params, "print the resolved PSM and restoration parameters as YAML (for --config)", runParams);
+POLARSCAN_COMMAND(params, "print the resolved PSM, restoration and robust parameters as YAML (for --config)", runParams);
 
 }  // namespace apps
 }  // namespace polarscan

@@ -324,6 +324,45 @@ std::vector<Parameter> buildRestoration() {
   return t;
 }
 
+std::vector<Parameter> buildRobust() {
+  std::vector<Parameter> t;
+  t.push_back(integer(base("robust", "max_rounds", "rounds", "1 to 10",
+                           "detect-and-rematch rounds after the first match (methods +moved)"),
+                      [](auto& c) -> auto& { return c.robust.max_rounds; },
+                      [](long long v, const MatcherConfig&) { return v >= 1 && v <= 10; }));
+  t.push_back(real(base("robust", "fallback_translation_sigma", "m", ">= 0",
+                        "translation sigma of a first match without covariance (ICP, NDT, not converged)"),
+                   [](auto& c) -> auto& { return c.robust.fallback_translation_sigma; }, nonNegative));
+  t.push_back(real(base("robust", "fallback_rotation_sigma", "rad", ">= 0", "the same for the rotation"),
+                   [](auto& c) -> auto& { return c.robust.fallback_rotation_sigma; }, nonNegative));
+  t.push_back(real(base("robust", "moved_range_noise", "m", ">= 0", "moved-return detection: range noise of one return"),
+                   [](auto& c) -> auto& { return c.robust.detection.range_noise; }, nonNegative));
+  t.push_back(real(base("robust", "moved_confidence", "standard deviations", "> 0",
+                        "k of the margin past a return that the other scan's rays must reach"),
+                   [](auto& c) -> auto& { return c.robust.detection.confidence; }, positiveFinite));
+  t.push_back(real(base("robust", "moved_min_margin", "m", "> 0", "smallest such margin"),
+                   [](auto& c) -> auto& { return c.robust.detection.min_margin; }, positiveFinite));
+  t.push_back(integer(base("robust", "moved_neighbour_beams", "beams", "1 to 9",
+                           "beams of the other scan nearest a projected return that must all reach past it"),
+                      [](auto& c) -> auto& { return c.robust.detection.neighbour_beams; },
+                      [](long long v, const MatcherConfig&) { return v >= 1 && v <= 9; }));
+  t.push_back(real(base("robust", "moved_segment_share", "fraction", "(0, 1]",
+                        "a segment with at least this share of moved returns is a target in whole"),
+                   [](auto& c) -> auto& { return c.robust.detection.segment_share; },
+                   [](double v, const MatcherConfig&) { return v > 0.0 && v <= 1.0; }));
+  t.push_back(integer(base("robust", "moved_min_run", "beams", ">= 1",
+                           "fewest moved returns of a run that splits off a mostly static segment"),
+                      [](auto& c) -> auto& { return c.robust.detection.min_run; },
+                      [](long long v, const MatcherConfig&) { return v >= 1; }));
+  t.push_back(real(base("robust", "moved_min_resolved_beams", "beams of the other scan", ">= 0",
+                        "segments narrower than this get no moved evidence (they may fall between the rays)"),
+                   [](auto& c) -> auto& { return c.robust.detection.min_resolved_beams; }, nonNegative));
+  t.push_back(integer(base("robust", "moved_widen", "beams", "0 to 5", "beams by which a split-off run is widened on each side"),
+                      [](auto& c) -> auto& { return c.robust.detection.widen; },
+                      [](long long v, const MatcherConfig&) { return v >= 0 && v <= 5; }));
+  return t;
+}
+
 std::string rangeNote(const Parameter& p) {
   std::string note = "(";
   if (!p.unit.empty()) note += "unit " + p.unit + "; ";
@@ -351,6 +390,7 @@ const std::vector<Parameter>& parameterTable() {
   static const std::vector<Parameter> table = [] {
     std::vector<Parameter> all = buildPsm();
     for (auto& p : buildRestoration()) all.push_back(std::move(p));
+    for (auto& p : buildRobust()) all.push_back(std::move(p));
     return all;
   }();
   return table;
@@ -370,7 +410,7 @@ const Parameter& findParameter(const std::string& section, const std::string& na
     if (p.name == name) return p;
     known += (known.empty() ? "" : ", ") + p.name;
   }
-  if (known.empty()) throw ParameterError("unknown section '" + section + "' (expected psm, restoration)");
+  if (known.empty()) throw ParameterError("unknown section '" + section + "' (expected psm, restoration, robust)");
   throw ParameterError("unknown parameter '" + section + "." + name + "' (known: " + known + ")");
 }
 

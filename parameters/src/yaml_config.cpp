@@ -27,12 +27,12 @@ std::vector<Assignment> readYamlAssignments(const std::string& path) {
   std::vector<Assignment> out;
   if (root.IsNull()) return out;  // an empty file sets nothing
   if (!root.IsMap())
-    throw ParameterError(where(path, root.Mark()) + ": expected a map of sections (psm:, restoration:)");
+    throw ParameterError(where(path, root.Mark()) + ": expected a map of sections (psm:, restoration:, robust:)");
   for (const auto& section : root) {
     const std::string name = section.first.as<std::string>();
     if (sectionParameters(name).empty())
       throw ParameterError(where(path, section.first.Mark()) + ": unknown section '" + name +
-                           "' (expected psm, restoration)");
+                           "' (expected psm, restoration, robust)");
     if (section.second.IsNull()) continue;
     if (!section.second.IsMap())
       throw ParameterError(where(path, section.second.Mark()) + ": section '" + name + "' must be a map of parameters");

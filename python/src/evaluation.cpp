@@ -76,7 +76,7 @@ std::vector<evaluation::PairResult> evaluate(const std::vector<Pair>& pairs, con
     throw py::value_error(std::string("methods: ") + e.what());
   }
   evaluation::EvaluationOptions options;
-  options.matcher = configFromKeywords(kw, {"psm", "restoration"});
+  options.matcher = configFromKeywords(kw, {"psm", "restoration", "robust"});
   std::vector<evaluation::EvalPair> input;
   for (const auto& p : pairs) input.push_back({p.id, p.family, p.reference.cloud, p.current.cloud, p.guess, p.truth});
   py::gil_scoped_release release;
@@ -149,7 +149,7 @@ void bindEvaluation(py::module_& m) {
       }, "(|t_est - t_true| [m], |theta_est - theta_true| [rad]) of the matcher's pose");
   m.def("evaluate", &evaluate, py::arg("pairs"), py::arg("methods") = std::vector<std::string>{"psm"},
         ("evaluate(pairs, methods=['psm'], **params) -> [PairResult]: every method (MATCHER[+INTERP][+moved]) on\n"
-         "every pair, as `polarscan eval`.\n\n" + parameterDocs({"psm", "restoration"})).c_str());
+         "every pair, as `polarscan eval`.\n\n" + parameterDocs({"psm", "restoration", "robust"})).c_str());
   m.def("summarize", &summarize, py::arg("results"), py::arg("per_family") = false,
         "Per method (and per family): success rates at 5 cm / 1 deg and 10 cm / 2 deg, error statistics, times.");
 }

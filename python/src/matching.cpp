@@ -18,7 +18,7 @@ namespace python {
 namespace {
 
 const std::vector<std::string> kPsm{"psm"};
-const std::vector<std::string> kAll{"psm", "restoration"};
+const std::vector<std::string> kAll{"psm", "restoration", "robust"};
 
 /** A configured MethodRunner; the Python classes differ only in how they pick the method. */
 class Matcher {

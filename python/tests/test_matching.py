@@ -95,6 +95,8 @@ def test_bad_keywords_name_unit_and_range():
         polarscan.Matcher("psm+cubic")
     with pytest.raises(ValueError, match="handling"):
         polarscan.RobustMatcher("drop")
+    with pytest.raises(ValueError, match=r"robust.max_rounds.*unit rounds; range 1 to 10"):
+        polarscan.RobustMatcher(max_rounds=0)
 
 
 def test_docstrings_give_unit_default_and_range():

@@ -630,7 +630,8 @@ std::vector<std::vector<std::string>> withoutTimes(std::vector<std::vector<std::
 }
 
 TEST_F(CliTest, ParamsOutputFedBackAsConfigGivesTheSameResults) {
-  const std::string flags = "--sensor lms200-361 --max-range 12 --stop-count 2 --breakpoint-distance 0.2 --c1 0.02";
+  const std::string flags =
+      "--sensor lms200-361 --max-range 12 --stop-count 2 --breakpoint-distance 0.2 --c1 0.02 --moved-min-margin 0.15";
   const CliResult params = run("params " + flags);
   ASSERT_EQ(params.status, 0) << params.err;
   EXPECT_NE(params.out.find("  max_range: 12 "), std::string::npos) << params.out;
@@ -652,8 +653,8 @@ TEST_F(CliTest, ParamsOutputFedBackAsConfigGivesTheSameResults) {
     EXPECT_EQ(a.get<std::string>(key), b.get<std::string>(key)) << key;
   EXPECT_NE(a.get<std::string>("x"), c.get<std::string>("x"));  // the parameters did change the match
 
-  ASSERT_EQ(run("eval --pairs " + data + " --methods psm,psm+linear --per-pair " + path("f.tsv") + " " + flags).status, 0);
-  ASSERT_EQ(run("eval --pairs " + data + " --methods psm,psm+linear --per-pair " + path("c.tsv") + " --config " +
+  ASSERT_EQ(run("eval --pairs " + data + " --methods psm,psm+linear,psm+moved --per-pair " + path("f.tsv") + " " + flags).status, 0);
+  ASSERT_EQ(run("eval --pairs " + data + " --methods psm,psm+linear,psm+moved --per-pair " + path("c.tsv") + " --config " +
                 path("p.yaml")).status, 0);
   EXPECT_EQ(withoutTimes(readTsv(dir_ / "f.tsv")), withoutTimes(readTsv(dir_ / "c.tsv")));
 }

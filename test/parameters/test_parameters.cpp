@@ -55,6 +55,7 @@ TEST(ParameterTable, NamesAreUniqueDocumentedAndDefaultsAreValid) {
   EXPECT_NO_THROW(validateParameters(MatcherConfig()));
   EXPECT_GE(sectionParameters("psm").size(), 28u);
   EXPECT_GE(sectionParameters("restoration").size(), 11u);
+  EXPECT_GE(sectionParameters("robust").size(), 11u);
 }
 
 TEST(ParameterTable, SettersReachTheConfigFields) {
@@ -63,7 +64,8 @@ TEST(ParameterTable, SettersReachTheConfigFields) {
                     {"psm", "translation_jacobian", "bearing", "t"}, {"psm", "sensor", "lms200-361", "t"},
                     {"psm", "motion_bound_rotation", "0.35", "t"}, {"restoration", "min_target_fraction", "0.0139", "t"},
                     {"restoration", "resample_to_bearing_grid", "false", "t"},
-                    {"restoration", "interpolation", "cartesian", "t"}},
+                    {"restoration", "interpolation", "cartesian", "t"}, {"robust", "max_rounds", "3", "t"},
+                    {"robust", "moved_min_margin", "0.2", "t"}},
                    c);
   EXPECT_EQ(c.psm.preprocessing.range_max, 30.0);
   EXPECT_EQ(c.psm.preprocessing.median_window, 7);
@@ -74,6 +76,8 @@ TEST(ParameterTable, SettersReachTheConfigFields) {
   EXPECT_EQ(c.restoration.targets.c1, 0.0139);
   EXPECT_FALSE(c.restoration.resample_to_bearing_grid);
   EXPECT_EQ(c.restoration.interpolation, Interpolation::kCartesian);
+  EXPECT_EQ(c.robust.max_rounds, 3);
+  EXPECT_EQ(c.robust.detection.min_margin, 0.2);
 }
 
 TEST(ParameterTable, SettingsAreABaseAppliedFirst) {
@@ -136,7 +140,7 @@ TEST(ParameterTable, EveryParameterReadsBackWhatItWrites) {
 TEST(YamlConfig, ConfigToYamlReadsBackToTheSameConfig) {
   MatcherConfig c;
   applyAssignments({{"psm", "sensor", "utm30lx", "t"}, {"psm", "stop_count", "4", "t"},
-                    {"restoration", "gradient_threshold", "0.4", "t"}},
+                    {"restoration", "gradient_threshold", "0.4", "t"}, {"robust", "moved_widen", "2", "t"}},
                    c);
   const std::string path = writeFile("roundtrip.yaml", configToYaml(resolveSensorPreset(c)));
   MatcherConfig d;

@@ -17,7 +17,7 @@ class ParameterError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-/** \brief One tunable parameter of a stage (PSM or restoration), the single description that the CLI flags,
+/** \brief One tunable parameter of a stage (PSM, restoration, robust pipeline), the single description that the CLI flags,
   * the YAML --config reader, `polarscan params` and the Python keywords all use.
   *
   * `name` is the C++ setter's name in snake_case (setMaxRange -> max_range; a field name where the stage
@@ -26,7 +26,7 @@ class ParameterError : public std::invalid_argument {
   * round-trip form, +infinity as `.inf`).
   */
 struct Parameter {
-  /** \brief "psm" or "restoration". */
+  /** \brief "psm", "restoration" or "robust". */
   std::string section;
   std::string name;
   /** \brief e.g. "m", "rad", "beams", "m^2", "-" (dimensionless), "" for choices and flags. */
@@ -54,8 +54,9 @@ struct Parameter {
   std::string describe() const;
 };
 
-/** \brief Every parameter: the PSM section (settings first, then sensor, preprocessing, matching) and the
-  * restoration section (Lee et al. 2013, Section 3), in a fixed order. */
+/** \brief Every parameter: the PSM section (settings first, then sensor, preprocessing, matching), the
+  * restoration section (Lee et al. 2013, Section 3) and the robust pipeline's (robust/: rounds, fallback
+  * sigmas, the moved-return detection), in a fixed order. */
 const std::vector<Parameter>& parameterTable();
 
 /** \brief The parameters of one section. */

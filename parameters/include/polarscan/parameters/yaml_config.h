@@ -8,7 +8,7 @@
 namespace polarscan {
 namespace parameters {
 
-/** \brief The assignments of a YAML parameter file: a map of sections (`psm`, `restoration`) to maps of
+/** \brief The assignments of a YAML parameter file: a map of sections (`psm`, `restoration`, `robust`) to maps of
   * parameter names to scalars, as configToYaml() writes it.
   * \code
   * psm:
@@ -22,7 +22,7 @@ namespace parameters {
 std::vector<Assignment> readYamlAssignments(const std::string& path);
 
 /** \brief The config as YAML that readYamlAssignments() reads back to the same config: every readable
-  * parameter of both sections, each with a comment giving its unit, range and meaning. */
+  * parameter of every section, each with a comment giving its unit, range and meaning. */
 std::string configToYaml(const evaluation::MatcherConfig& config);
 
 }  // namespace parameters
