@@ -21,6 +21,9 @@ if(Python3_FOUND)
 endif()
 include(CMakeDependentOption)
 cmake_dependent_option(POLARSCAN_BUILD_PYTHON "Build the Python module (pybind11, NumPy)" ON "pybind11_FOUND" OFF)
+if(NOT pybind11_FOUND)
+  message(STATUS "Python bindings off: pybind11, NumPy or the Python headers missing for ${Python3_EXECUTABLE}")
+endif()
 
 # No -march=native: Debian's PCL is built without it and Eigen's alignment would then disagree.
 set(POLARSCAN_WARNINGS -Wall -Wextra)

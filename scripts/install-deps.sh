@@ -8,7 +8,7 @@ packages=(
   librosbag-storage-dev libsensor-msgs-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev
-  pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
 )
 missing=()
 for p in "${packages[@]}"; do
