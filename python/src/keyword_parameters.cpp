@@ -54,6 +54,26 @@ std::string parameterDocs(const std::vector<std::string>& sections) {
   return doc;
 }
 
+void bindParameterTable(py::module_& m) {
+  m.def("parameters", [](const std::string& section) {
+    py::list out;
+    for (const auto& p : parameters::parameterTable()) {
+      if (!section.empty() && p.section != section) continue;
+      py::dict d;
+      d["section"] = p.section;
+      d["name"] = p.name;
+      d["unit"] = p.unit;
+      d["default"] = p.defaultText();
+      d["range"] = p.range;
+      d["help"] = p.help;
+      out.append(d);
+    }
+    return out;
+  }, py::arg("section") = "",
+        "The parameter table shared with the CLI and --config: [{section, name, unit, default, range, help}] of\n"
+        "`section` (psm, restoration, robust) or of all; default '' for write-only entries (psm settings).");
+}
+
 py::dict configDict(const evaluation::MatcherConfig& config, const std::vector<std::string>& sections) {
   py::dict d;
   for (const auto& s : sections)

@@ -18,6 +18,9 @@ evaluation::MatcherConfig configFromKeywords(const pybind11::kwargs& keywords, c
 /** \brief The "Parameters" part of a docstring: every parameter of `sections` with unit, default and range. */
 std::string parameterDocs(const std::vector<std::string>& sections);
 
+/** \brief Registers parameters(): the table as a list of dicts (section, name, unit, default, range, help). */
+void bindParameterTable(pybind11::module_& m);
+
 /** \brief The config's parameters of `sections` as a dict {name: value text}. */
 pybind11::dict configDict(const evaluation::MatcherConfig& config, const std::vector<std::string>& sections);
 

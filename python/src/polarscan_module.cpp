@@ -2,6 +2,7 @@
 #include <pybind11/pybind11.h>
 
 #include "evaluation.h"
+#include "keyword_parameters.h"
 #include "matching.h"
 #include "readers.h"
 #include "restoration.h"
@@ -18,6 +19,7 @@ PYBIND11_MODULE(polarscan, m) {
   // FormatError (a file that cannot be read) derives from ScanModelError, in Python as in C++.
   const auto& scan_model_error = py::register_exception<polarscan::ScanModelError>(m, "ScanModelError", PyExc_ValueError);
   py::register_exception<polarscan::io::FormatError>(m, "FormatError", scan_model_error.ptr());
+  polarscan::python::bindParameterTable(m);
   polarscan::python::bindScan(m);
   polarscan::python::bindMatching(m);
   polarscan::python::bindRestoration(m);

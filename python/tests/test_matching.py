@@ -99,6 +99,17 @@ def test_bad_keywords_name_unit_and_range():
         polarscan.RobustMatcher(max_rounds=0)
 
 
+def test_parameter_table_is_the_matchers_keywords():
+    table = polarscan.parameters("psm")
+    params = polarscan.PolarScanMatcher().params
+    for p in table:
+        assert p["name"] in polarscan.PolarScanMatcher.__doc__
+        if p["default"]:
+            assert params[p["name"]] == p["default"], p["name"]
+    assert {p["section"] for p in polarscan.parameters()} == {"psm", "restoration", "robust"}
+    assert next(p for p in table if p["name"] == "max_error")["unit"] == "m"
+
+
 def test_docstrings_give_unit_default_and_range():
     doc = polarscan.PolarScanMatcher.__doc__
     assert "max_range: readings at or beyond this range are never used [m]; default 0; range > min_range" in doc
