@@ -31,6 +31,7 @@ add_subdirectory(filters)
 add_subdirectory(robust)
 add_subdirectory(io)
 add_subdirectory(evaluation)
+add_subdirectory(slam)
 add_subdirectory(apps)
 
 if(POLARSCAN_BUILD_TESTS)

@@ -6,6 +6,7 @@ packages=(
   libpcl-dev libeigen3-dev libflann-dev
   libboost-program-options-dev libboost-iostreams-dev zlib1g-dev
   librosbag-storage-dev libsensor-msgs-dev
+  libceres-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 missing=()

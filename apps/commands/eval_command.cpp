@@ -1,7 +1,5 @@
 // `polarscan eval`: every method on a simulated pair set, a CARMEN log with relations, a GMapping keyframe
 // log or a stationary ROS bag, as a table, JSON and a per-pair file (issue 4).
-#include <unistd.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -20,6 +18,8 @@
 #include "matcher_options.h"
 #include "command_registry.h"
 #include "json_writer.h"
+#include "progress_bar.h"
+#include "trajectory_eval.h"
 
 namespace po = boost::program_options;
 
@@ -81,37 +81,6 @@ EvalSet loadSet(const CommandLine& cl) {
   if (set.pairs.empty()) throw UsageError(set.source + ": no scan pairs to evaluate");
   return set;
 }
-
-/** \brief A progress bar on stderr (only on a terminal, only once a run has taken a second). */
-class ProgressBar {
- public:
-  ProgressBar() : start_(Clock::now()), enabled_(::isatty(STDERR_FILENO) != 0) {}
-  ~ProgressBar() {
-    if (shown_) std::fputs("\n", stderr);
-  }
-  void update(std::size_t done, std::size_t total) {
-    if (!enabled_ || total == 0) return;
-    const double elapsed = seconds(Clock::now() - start_);
-    if (elapsed < 1.0 || (done < total && elapsed - last_ < 0.1)) return;
-    last_ = elapsed;
-    shown_ = true;
-    const int width = 30;
-    const double fraction = static_cast<double>(done) / static_cast<double>(total);
-    const int filled = static_cast<int>(fraction * width);
-    const double eta = done > 0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
-    std::fprintf(stderr, "\r[%s%s] %zu/%zu matches, %3.0f%%, %.0f s left ", std::string(filled, '#').c_str(),
-                 std::string(width - filled, ' ').c_str(), done, total, 100.0 * fraction, eta);
-    std::fflush(stderr);
-  }
-
- private:
-  using Clock = std::chrono::steady_clock;
-  static double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
-  Clock::time_point start_;
-  bool enabled_;
-  bool shown_ = false;
-  double last_ = 0.0;
-};
 
 void printTable(const EvalSet& set, const std::vector<Summary>& summaries) {
   std::printf("# %s: %s, %zu pairs", set.mode.c_str(), set.source.c_str(), set.pairs.size());
@@ -187,7 +156,8 @@ void writePerPair(const std::string& path, const std::vector<PairResult>& result
 int runEval(const std::vector<std::string>& args) {
   CommandLine cl("eval",
                  "(--pairs DIR | --log LOG --relations REL [--max-gap S] | --keyframes LOG | --bag BAG --topic T "
-                 "--stationary) [--methods a,b,c] [--json] [--per-pair FILE]",
+                 "--stationary) [--methods a,b,c] [--json] [--per-pair FILE] | --trajectory FILE (--relations REL | "
+                 "--keyframes LOG) [--json]",
                  "Runs scan matching methods (MATCHER[+INTERPOLATION][+moved]: matcher psm, icp, icp2d, ndt2d;\n"
                  "interpolation linear, nearest, polynomial, cartesian; +moved: targets detected across the two\n"
                  "scans after a first match, removed or restored with the interpolation) on a data set and prints per method the success rates at\n"
@@ -201,6 +171,8 @@ int runEval(const std::vector<std::string>& args) {
                  "  --keyframes LOG    consecutive keyframes of a GMapping-corrected log (.gz read directly):\n"
                  "                     corrected poses as truth, raw ODOM lines as guess (see docs/evaluation.md)\n"
                  "  --bag --stationary every scan of a still scanner against the first: the error is the motion\n"
+                 "  --trajectory FILE  a trajectory of polarscan odometry/slam: relation errors on all relations\n"
+                 "                     (--relations), or ATE and RPE against a keyframe log's poses (--keyframes)\n"
                  "Exit status: 0 done, 2 bad input or usage.");
   cl.options()
       ("pairs", po::value<std::string>(), "simulated pair directory")
@@ -220,7 +192,9 @@ int runEval(const std::vector<std::string>& args) {
       ("per-pair", po::value<std::string>(),
        "write a TSV: id method x y theta converged match_us restore_us err_t err_theta [m, rad, us]");
   addMatcherOptions(cl);
+  addTrajectoryEvalOptions(cl);
   if (!cl.parse(args)) return kExitOk;
+  if (cl.has("trajectory")) return runTrajectoryEval(cl);
 
   std::vector<evaluation::Method> methods;
   try {

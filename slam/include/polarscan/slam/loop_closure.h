@@ -1,0 +1,115 @@
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <polarscan/slam/keyframe_odometry.h>
+#include <polarscan/slam/scan_matcher.h>
+
+namespace polarscan {
+namespace slam {
+
+/** \brief Parameters of loop closure search and verification (defaults measured in docs/slam.md). */
+struct LoopClosureConfig {
+  /** \brief The verifying matcher (PSM, or the robust pipeline). */
+  ScanMatcherConfig matcher;
+  /** \brief A keyframe is a candidate when its estimated distance is under this plus sigma_count times the
+    * accumulated translation uncertainty [m]; default 2; range > 0. */
+  double search_radius = 2.0;
+  /** \brief Standard deviations of the accumulated uncertainty added to search_radius [sigma]; default 3;
+    * range >= 0. */
+  double sigma_count = 3.0;
+  /** \brief Largest search radius, however uncertain [m]; default 10; range >= search_radius. */
+  double max_search_radius = 10.0;
+  /** \brief Candidates lie at least this many keyframes back (1 would repeat the odometry edge)
+    * [keyframes]; default 2; range >= 2. */
+  std::size_t min_keyframe_gap = 2;
+  /** \brief Candidates verified per new keyframe, nearest first [keyframes]; default 5; range >= 1. */
+  std::size_t max_candidates = 5;
+  /** \brief Chosen candidates lie at least this many keyframes apart (spread along the path)
+    * [keyframes]; default 3; range >= 1. */
+  std::size_t candidate_spacing = 3;
+  /** \brief Above this translation uncertainty of the guess, the verification also starts from a grid of
+    * guesses around it, nearest first, until one passes the gates [m]; default 0.25; range > 0. */
+  double guess_search_sigma = 0.25;
+  /** \brief Spacing of that grid [m]; default 0.5 (PSM converges from about that far); range > 0. */
+  double guess_search_step = 0.5;
+  /** \brief Half-width of that grid (at most 2 sigma) [m]; default 1.0; range >= 0. */
+  double guess_search_extent = 1.0;
+  /** \brief Gate: largest mean range residual of the match [m]; default 0.05; range > 0. */
+  double max_mean_residual = 0.05;
+  /** \brief Gate: fewest bearings used, as a share of the valid bearings of the sparser scan
+    * [fraction]; default 0.4; range [0, 1]. */
+  double min_overlap = 0.4;
+  /** \brief Gate: largest translation standard deviation of PSM's covariance [m]; default 0.03; range > 0. */
+  double max_sigma_translation = 0.03;
+  /** \brief Gate: the squared Mahalanobis distance between the match and its guess under the sum of the
+    * accumulated and the match covariance [chi^2, 3 dof]; default 16.27 (p = 0.001); range > 0. */
+  double max_mahalanobis = 16.27;
+  /** \brief Floors of the closure's standard deviations (as OdometryConfig's) [m], [rad]; default 0.01,
+    * 0.25 deg; range >= 0. */
+  double min_sigma_translation = 0.01;
+  double min_sigma_rotation = 0.25 * M_PI / 180.0;
+
+  /** \brief Throws std::invalid_argument naming the first parameter out of range. */
+  void validate() const;
+};
+
+/** \brief One verified candidate. */
+struct LoopClosure {
+  PoseConstraint constraint;  ///< from = the earlier keyframe; matched true
+  double mean_residual = 0.0;  ///< [m]
+  double mahalanobis = 0.0;    ///< squared, against the guess [chi^2]
+  std::size_t guesses = 0;     ///< starts tried
+};
+
+/** \brief Counts of what the detector did, by outcome. */
+struct LoopClosureStats {
+  std::size_t candidates = 0;  ///< verified candidates
+  std::size_t accepted = 0;
+  std::size_t not_converged = 0;
+  std::size_t residual = 0;    ///< rejected by max_mean_residual
+  std::size_t overlap = 0;     ///< rejected by min_overlap
+  std::size_t covariance = 0;  ///< rejected by max_sigma_translation
+  std::size_t inconsistent = 0;  ///< rejected by max_mahalanobis
+  std::size_t matches = 0;     ///< PSM runs (grid starts included)
+};
+
+/** \brief Loop closure detection and verification for the newest keyframe.
+  *
+  * Candidates: earlier keyframes whose estimated position lies within search_radius + sigma_count sigma of
+  * it, sigma from the covariance accumulated along the odometry constraints between the two (first-order
+  * propagation). The nearest max_candidates, candidate_spacing apart, are verified: the scan is matched
+  * against the candidate's from the estimated relative pose (and from a grid around it when sigma exceeds
+  * guess_search_sigma); a match passes when it converged, its mean residual, overlap and covariance are
+  * within their gates and it agrees with its guess (Mahalanobis gate).
+  */
+class LoopClosureDetector {
+ public:
+  /** \throws std::invalid_argument for parameters out of range. */
+  explicit LoopClosureDetector(const LoopClosureConfig& config = LoopClosureConfig());
+
+  /** \brief Searches closures of the last of `keyframes`; `odometry` holds constraint k -> k + 1 at index k. */
+  std::vector<LoopClosure> detect(const std::vector<Keyframe>& keyframes, const std::vector<PoseConstraint>& odometry);
+
+  /** \brief The candidates of the last keyframe with the accumulated covariance of each (no matching). */
+  std::vector<std::pair<std::size_t, Eigen::Matrix3d>> candidates(const std::vector<Keyframe>& keyframes,
+                                                                   const std::vector<PoseConstraint>& odometry) const;
+
+  const LoopClosureStats& stats() const { return stats_; }
+  const LoopClosureConfig& getConfig() const { return config_; }
+
+ private:
+  bool verify(const Keyframe& reference, const Keyframe& current, std::size_t from, std::size_t to,
+              const Eigen::Matrix3d& accumulated, LoopClosure& closure);
+
+  LoopClosureConfig config_;
+  ScanMatcher matcher_;
+  LoopClosureStats stats_;
+};
+
+}  // namespace slam
+}  // namespace polarscan

@@ -1,0 +1,97 @@
+#include <polarscan/slam/trajectory_metrics.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace polarscan {
+namespace slam {
+
+ErrorStatistics errorStatistics(const std::vector<evaluation::PoseError>& errors) {
+  ErrorStatistics s;
+  s.count = errors.size();
+  if (errors.empty()) return s;
+  for (const auto& e : errors) {
+    s.mean_translation += e.translation;
+    s.mean_rotation += e.rotation;
+    s.max_translation = std::max(s.max_translation, e.translation);
+  }
+  const double n = static_cast<double>(errors.size());
+  s.mean_translation /= n;
+  s.mean_rotation /= n;
+  if (errors.size() > 1) {
+    for (const auto& e : errors) {
+      s.std_translation += (e.translation - s.mean_translation) * (e.translation - s.mean_translation);
+      s.std_rotation += (e.rotation - s.mean_rotation) * (e.rotation - s.mean_rotation);
+    }
+    s.std_translation = std::sqrt(s.std_translation / (n - 1.0));
+    s.std_rotation = std::sqrt(s.std_rotation / (n - 1.0));
+  }
+  return s;
+}
+
+RelationEvaluation evaluateRelations(const Trajectory& trajectory, const std::vector<io::Relation>& relations,
+                                     double tolerance) {
+  RelationEvaluation out;
+  for (const io::Relation& r : relations) {
+    const long i1 = io::findNearestTimestamp(trajectory.times, r.t1, tolerance);
+    const long i2 = io::findNearestTimestamp(trajectory.times, r.t2, tolerance);
+    if (i1 < 0 || i2 < 0) {
+      ++out.missing;
+      continue;
+    }
+    const Pose2 estimate = between(trajectory.poses[i1], trajectory.poses[i2]);
+    out.errors.push_back(evaluation::poseError(estimate, Pose2(r.x, r.y, r.yaw)));
+  }
+  out.statistics = errorStatistics(out.errors);
+  return out;
+}
+
+AbsoluteTrajectoryError absoluteTrajectoryError(const std::vector<Pose2>& estimate, const std::vector<Pose2>& truth) {
+  if (estimate.size() != truth.size() || estimate.empty())
+    throw std::invalid_argument("absolute trajectory error: " + std::to_string(estimate.size()) + " estimated and " +
+                                std::to_string(truth.size()) + " true poses");
+  Eigen::Vector2d ce = Eigen::Vector2d::Zero(), ct = Eigen::Vector2d::Zero();
+  for (std::size_t i = 0; i < estimate.size(); ++i) {
+    ce += estimate[i].head<2>();
+    ct += truth[i].head<2>();
+  }
+  ce /= static_cast<double>(estimate.size());
+  ct /= static_cast<double>(truth.size());
+  // The rotation that best maps the centred estimate onto the centred truth (2D Umeyama without scale).
+  double dot = 0.0, cross = 0.0;
+  for (std::size_t i = 0; i < estimate.size(); ++i) {
+    const Eigen::Vector2d a = estimate[i].head<2>() - ce, b = truth[i].head<2>() - ct;
+    dot += a.dot(b);
+    cross += a.x() * b.y() - a.y() * b.x();
+  }
+  const double angle = std::atan2(cross, dot);
+  const double c = std::cos(angle), s = std::sin(angle);
+  const Eigen::Vector2d t = ct - Eigen::Vector2d(c * ce.x() - s * ce.y(), s * ce.x() + c * ce.y());
+  AbsoluteTrajectoryError out;
+  out.alignment = Pose2(t.x(), t.y(), angle);
+  double sum2 = 0.0;
+  for (std::size_t i = 0; i < estimate.size(); ++i) {
+    const double e = (compose(out.alignment, estimate[i]).head<2>() - truth[i].head<2>()).norm();
+    sum2 += e * e;
+    out.mean += e;
+    out.max = std::max(out.max, e);
+  }
+  out.rmse = std::sqrt(sum2 / static_cast<double>(estimate.size()));
+  out.mean /= static_cast<double>(estimate.size());
+  return out;
+}
+
+ErrorStatistics relativePoseError(const std::vector<Pose2>& estimate, const std::vector<Pose2>& truth, std::size_t step) {
+  if (estimate.size() != truth.size() || step < 1)
+    throw std::invalid_argument("relative pose error: " + std::to_string(estimate.size()) + " estimated and " +
+                                std::to_string(truth.size()) + " true poses, step " + std::to_string(step));
+  std::vector<evaluation::PoseError> errors;
+  for (std::size_t i = 0; i + step < estimate.size(); ++i)
+    errors.push_back(evaluation::poseError(between(estimate[i], estimate[i + step]), between(truth[i], truth[i + step])));
+  return errorStatistics(errors);
+}
+
+}  // namespace slam
+}  // namespace polarscan
