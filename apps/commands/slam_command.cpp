@@ -149,8 +149,10 @@ void writeMaps(const std::string& dir, const CommandLine& cl, const slam::Slam& 
 void printSummary(const slam::ScanLog& log, const slam::Slam& slam, double total_seconds, const std::string& dir,
                   bool closures) {
   const slam::SlamTiming& t = slam.timing();
-  std::printf("input        %s\nscans        %zu\nkeyframes    %zu\nfailed       %zu matches (the prior stands)\n",
-              log.source.c_str(), log.scans.size(), slam.keyframes().size(), slam.odometry().failedMatches());
+  std::printf("input        %s\nscans        %zu\nkeyframes    %zu\nfailed       %zu matches (the prior stands)\n"
+              "fused        %zu matches with the log's odometry\n",
+              log.source.c_str(), log.scans.size(), slam.keyframes().size(), slam.odometry().failedMatches(),
+              slam.odometry().fusedMatches());
   if (closures) {
     const slam::LoopClosureStats& s = slam.closureStats();
     std::printf("closures     %zu accepted of %zu candidates (rejected: %zu not converged, %zu residual, %zu overlap, "

@@ -33,23 +33,39 @@ void OdometryConfig::validate() const {
   requirePositive(max_correction_rotation, "max_correction_rotation");
   requireNonNegative(min_sigma_translation, "min_sigma_translation");
   requireNonNegative(min_sigma_rotation, "min_sigma_rotation");
+  requirePositive(odometry_sigma_translation, "odometry_sigma_translation");
+  requirePositive(odometry_sigma_per_metre, "odometry_sigma_per_metre");
+  requirePositive(odometry_sigma_rotation, "odometry_sigma_rotation");
+  requirePositive(odometry_sigma_per_radian, "odometry_sigma_per_radian");
+  requirePositive(odometry_gate, "odometry_gate");
   requirePositive(prior_sigma_per_metre, "prior_sigma_per_metre");
   requirePositive(prior_sigma_per_radian, "prior_sigma_per_radian");
+  requirePositive(prior_disagreement_translation, "prior_disagreement_translation");
+  requirePositive(prior_disagreement_rotation, "prior_disagreement_rotation");
 }
 
 KeyframeOdometry::KeyframeOdometry(const OdometryConfig& config)
     : config_((config.validate(), config)), matcher_(boundedMatcher(config)) {}
 
-Pose2 KeyframeOdometry::motionPrior(const ScanFrame& frame) const {
+std::vector<Pose2> KeyframeOdometry::motionPriors(const ScanFrame& frame) const {
   const std::size_t n = scans_.size();
   const Pose2 last = scanPose(n - 1);
-  if (frame.odometry && last_odometry_) return compose(last, between(*last_odometry_, *frame.odometry));
-  if (n < 2) return last;
+  std::vector<Pose2> priors;
+  if (frame.odometry && last_odometry_) priors.push_back(compose(last, between(*last_odometry_, *frame.odometry)));
+  if (n < 2) {
+    if (priors.empty()) priors.push_back(last);
+    return priors;
+  }
   // Constant velocity: the last motion, scaled to this scan's time step.
   const double dt_last = scans_[n - 1].timestamp - scans_[n - 2].timestamp;
   const double dt = frame.timestamp - scans_[n - 1].timestamp;
   const double scale = dt_last > 0.0 && dt >= 0.0 ? std::min(dt / dt_last, 3.0) : 1.0;
-  return compose(last, scale * between(scanPose(n - 2), last));
+  const Pose2 constant = compose(last, scale * between(scanPose(n - 2), last));
+  if (priors.empty()) return {constant};
+  const Pose2 d = between(priors.front(), constant);
+  if (d.head<2>().norm() > config_.prior_disagreement_translation || std::abs(d.z()) > config_.prior_disagreement_rotation)
+    priors.push_back(constant);
+  return priors;
 }
 
 Eigen::Matrix3d KeyframeOdometry::edgeCovariance(const Eigen::Matrix3d& match) const {
@@ -57,36 +73,74 @@ Eigen::Matrix3d KeyframeOdometry::edgeCovariance(const Eigen::Matrix3d& match) c
   return match + Eigen::Vector3d(t * t, t * t, r * r).asDiagonal().toDenseMatrix();
 }
 
-Eigen::Matrix3d KeyframeOdometry::priorCovariance(const Pose2& motion) const {
-  const double t = config_.prior_sigma_per_metre * motion.head<2>().norm() +
-                   config_.prior_sigma_per_radian * std::abs(motion.z());
-  const double r = config_.prior_sigma_per_radian * std::abs(motion.z()) + 0.1 * config_.prior_sigma_per_metre *
-                                                                               motion.head<2>().norm();
+Eigen::Matrix3d KeyframeOdometry::priorCovariance(const Pose2& motion, bool odometry) const {
+  const double d = motion.head<2>().norm(), turn = std::abs(motion.z());
+  double t, r;
+  if (odometry) {
+    t = config_.odometry_sigma_translation + config_.odometry_sigma_per_metre * d;
+    r = config_.odometry_sigma_rotation + config_.odometry_sigma_per_radian * turn;
+  } else {
+    t = config_.prior_sigma_per_metre * d + config_.prior_sigma_per_radian * turn;
+    r = config_.prior_sigma_per_radian * turn + 0.1 * config_.prior_sigma_per_metre * d;
+  }
   return edgeCovariance(Eigen::Vector3d(t * t, t * t, r * r).asDiagonal());
+}
+
+bool KeyframeOdometry::fuse(ScanMatch& m, const Pose2& odometry_motion) const {
+  Pose2 o = odometry_motion;
+  o.z() = m.pose.z() + wrapAngle(o.z() - m.pose.z());  // unwrapped next to the match's angle
+  const Eigen::Matrix3d cm = edgeCovariance(m.covariance), co = priorCovariance(odometry_motion, true);
+  const Eigen::Vector3d e = o - m.pose;
+  if (!(e.dot((cm + co).ldlt().solve(e)) <= config_.odometry_gate)) return false;
+  const Eigen::Matrix3d im = cm.inverse(), io = co.inverse();
+  const Eigen::Matrix3d fused = (im + io).inverse();
+  m.pose = fused * (im * m.pose + io * o);
+  m.pose.z() = wrapAngle(m.pose.z());
+  // The covariance without the floors edgeCovariance() adds back.
+  const double t = config_.min_sigma_translation, r = config_.min_sigma_rotation;
+  m.covariance = (fused - Eigen::Vector3d(t * t, t * t, r * r).asDiagonal().toDenseMatrix()).cwiseMax(0.0);
+  m.covariance.diagonal() = m.covariance.diagonal().cwiseMax(1e-12);
+  return true;
 }
 
 bool KeyframeOdometry::add(const ScanFrame& frame) {
   if (keyframes_.empty()) {
     matcher_.setReference(frame.scan);
-    keyframes_.push_back({0, frame.timestamp, frame.scan, origin_});
+    keyframes_.push_back({0, frame.timestamp, frame.scan, origin_, frame.odometry});
     scans_.push_back({frame.timestamp, 0, Pose2::Zero(), true});
     last_odometry_ = frame.odometry;
     return true;
   }
   const std::size_t k = keyframes_.size() - 1;
   const Keyframe& keyframe = keyframes_[k];
-  const Pose2 guess = between(keyframe.pose, motionPrior(frame));
-  const ScanMatch m = matcher_.match(frame.scan, guess);
+  // The first prior's match, unless another prior's converged with a smaller residual.
+  const std::vector<Pose2> priors = motionPriors(frame);
+  Pose2 guess = between(keyframe.pose, priors.front());
+  ScanMatch m = matcher_.match(frame.scan, guess);
+  for (std::size_t p = 1; p < priors.size(); ++p) {
+    const Pose2 start = between(keyframe.pose, priors[p]);
+    const ScanMatch other = matcher_.match(frame.scan, start);
+    if (other.converged && (!m.converged || other.mean_residual < m.mean_residual)) {
+      m = other;
+      guess = start;
+    }
+  }
   if (!m.converged) ++failed_;
+  // The odometry since the keyframe, where both scans have it.
+  std::optional<Pose2> odometry_motion;
+  if (frame.odometry && keyframe.odometry) odometry_motion = between(*keyframe.odometry, *frame.odometry);
+  const bool fused = m.converged && config_.fuse_odometry && odometry_motion && fuse(m, *odometry_motion);
+  if (fused) ++fused_;
   const Pose2 relative = m.converged ? m.pose : guess;
-  scans_.push_back({frame.timestamp, k, relative, m.converged});
+  scans_.push_back({frame.timestamp, k, relative, m.converged, fused});
   last_odometry_ = frame.odometry;
   const bool far = relative.head<2>().norm() > config_.keyframe_distance || std::abs(relative.z()) > config_.keyframe_angle;
-  if (!far && m.converged) return false;
+  if (!far) return false;  // a failed match keeps the keyframe: a stalled scanner must not drift
   // A new keyframe: this scan, linked to the previous keyframe by the match (or by the prior).
-  const Eigen::Matrix3d covariance = m.converged ? edgeCovariance(m.covariance) : priorCovariance(relative);
+  const Eigen::Matrix3d covariance =
+      m.converged ? edgeCovariance(m.covariance) : priorCovariance(relative, odometry_motion.has_value());
   constraints_.push_back({k, k + 1, relative, covariance, m.converged});
-  keyframes_.push_back({scans_.size() - 1, frame.timestamp, frame.scan, compose(keyframe.pose, relative)});
+  keyframes_.push_back({scans_.size() - 1, frame.timestamp, frame.scan, compose(keyframe.pose, relative), frame.odometry});
   scans_.back().keyframe = k + 1;
   scans_.back().relative = Pose2::Zero();
   matcher_.setReference(frame.scan);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -31,10 +32,32 @@ struct OdometryConfig {
   double min_sigma_translation = 0.01;
   /** \brief The same for the rotation [rad]; default 0.25 deg; range >= 0. */
   double min_sigma_rotation = 0.25 * M_PI / 180.0;
-  /** \brief Uncertainty of the motion prior when a match fails, per metre travelled [m/m] and per radian
-    * turned [rad/rad], plus the floors above; default 0.1 and 0.1; range > 0. */
+  /** \brief Wheel odometry noise model, per scan-to-keyframe motion: translation standard deviation
+    * odometry_sigma_translation + odometry_sigma_per_metre * distance [m], rotation standard deviation
+    * odometry_sigma_rotation + odometry_sigma_per_radian * |turn| [rad]. Used to fuse the odometry with the
+    * match (fuse_odometry) and for the edge when a match fails. Defaults 0.005 m, 0.02 m/m, 1 deg, 0.1 rad/rad;
+    * ranges > 0 (docs/slam.md: the MIT CSAIL relation errors for other values). */
+  double odometry_sigma_translation = 0.005;
+  double odometry_sigma_per_metre = 0.02;
+  double odometry_sigma_rotation = 1.0 * M_PI / 180.0;
+  double odometry_sigma_per_radian = 0.1;
+  /** \brief Fuse the log's odometry since the keyframe with each match (the information-weighted mean of the
+    * two estimates) where both agree within odometry_gate; default true. Without odometry, or where they
+    * disagree (wheel slip, a stalled odometry), the match stands alone. */
+  bool fuse_odometry = true;
+  /** \brief Squared Mahalanobis distance between the match and the odometry under the sum of their
+    * covariances up to which they are fused [chi^2, 3 dof]; default 11.34 (p = 0.01); range > 0. */
+  double odometry_gate = 11.34;
+  /** \brief Uncertainty of the constant-velocity prior when a match fails and there is no odometry, per
+    * metre travelled [m/m] and per radian turned [rad/rad]; default 0.1 and 0.1; range > 0. */
   double prior_sigma_per_metre = 0.1;
   double prior_sigma_per_radian = 0.1;
+  /** \brief When the odometry prior and the constant-velocity prior differ by more than this, both are
+    * matched from and the match with the smaller mean residual is kept (wheel odometry that stalls and then
+    * jumps: MIT CSAIL repeats one pose for five scans during a 70 deg turn) [m]; default 0.1; range > 0. */
+  double prior_disagreement_translation = 0.1;
+  /** \brief The same for the rotation [rad]; default 5 deg; range > 0. */
+  double prior_disagreement_rotation = 5.0 * M_PI / 180.0;
 
   /** \brief Throws std::invalid_argument naming the first parameter out of range. */
   void validate() const;
@@ -46,6 +69,7 @@ struct Keyframe {
   double timestamp = 0.0;      ///< [s]
   PolarScan scan;
   Pose2 pose = Pose2::Zero();  ///< [m, m, rad], world frame
+  std::optional<Pose2> odometry;  ///< the log's odometry pose of its scan, where the log has one
 };
 
 /** \brief A relative pose measurement between two keyframes (an odometry edge or a loop closure). */
@@ -63,12 +87,14 @@ struct TrackedScan {
   std::size_t keyframe = 0;  ///< index into keyframes()
   Pose2 relative = Pose2::Zero();  ///< its pose in that keyframe's frame [m, m, rad]
   bool matched = false;  ///< the match converged (false: the motion prior stands)
+  bool fused = false;    ///< the match was fused with the log's odometry
 };
 
 /** \brief Keyframe odometry: each scan is matched against the current keyframe (whose preprocessing PSM
-  * keeps cached) from a motion prior, the log's odometry where it has one and else constant velocity; a
-  * scan farther than keyframe_distance or keyframe_angle from the keyframe, or whose match failed, becomes
-  * the next keyframe, linked to the previous by a PoseConstraint carrying PSM's covariance.
+  * keeps cached) from a motion prior, the log's odometry where it has one and else constant velocity (and
+  * from both where they disagree, keeping the match with the smaller residual); a
+  * scan farther than keyframe_distance or keyframe_angle from the keyframe, becomes
+  * the next keyframe (a scan whose match failed keeps the prior and the keyframe), linked to the previous by a PoseConstraint carrying PSM's covariance.
   *
   * The first scan is at `origin` (the origin unless set: e.g. the log's first pose). Keyframe poses may be
   * corrected from outside (setKeyframePoses, after a pose graph optimisation); tracking continues from them.
@@ -96,11 +122,18 @@ class KeyframeOdometry {
   void setKeyframePoses(const std::vector<Pose2>& poses);
   /** \brief Matches that did not converge so far. */
   std::size_t failedMatches() const { return failed_; }
+  /** \brief Matches fused with the odometry so far. */
+  std::size_t fusedMatches() const { return fused_; }
   const OdometryConfig& getConfig() const { return config_; }
 
  private:
-  Pose2 motionPrior(const ScanFrame& frame) const;
-  Eigen::Matrix3d priorCovariance(const Pose2& motion) const;
+  /** \brief The motion priors of a scan (world poses): from the odometry and from constant velocity,
+    * whichever exist; the constant-velocity one only when it disagrees with the odometry. */
+  std::vector<Pose2> motionPriors(const ScanFrame& frame) const;
+  /** \brief The covariance of a motion by the wheel odometry model, or by the constant-velocity one. */
+  Eigen::Matrix3d priorCovariance(const Pose2& motion, bool odometry) const;
+  /** \brief Fuses the match `m` (in place) with the odometry motion since the keyframe; true when fused. */
+  bool fuse(ScanMatch& m, const Pose2& odometry_motion) const;
   Eigen::Matrix3d edgeCovariance(const Eigen::Matrix3d& match) const;
 
   OdometryConfig config_;
@@ -111,6 +144,7 @@ class KeyframeOdometry {
   std::vector<TrackedScan> scans_;
   std::optional<Pose2> last_odometry_;
   std::size_t failed_ = 0;
+  std::size_t fused_ = 0;
 };
 
 }  // namespace slam
