@@ -57,8 +57,10 @@ void PoseGraph::addConstraint(const PoseConstraint& constraint, bool closure) {
     throw std::invalid_argument("pose graph constraint " + std::to_string(constraint.from) + " -> " +
                                 std::to_string(constraint.to) + " does not join two of the " +
                                 std::to_string(poses_.size()) + " nodes");
+  const Eigen::LLT<Eigen::Matrix3d> positive(constraint.covariance);
   const Eigen::LLT<Eigen::Matrix3d> llt(constraint.covariance.inverse());
-  if (!constraint.covariance.allFinite() || llt.info() != Eigen::Success)
+  if (!constraint.covariance.allFinite() || positive.info() != Eigen::Success || llt.info() != Eigen::Success ||
+      !llt.matrixL().toDenseMatrix().allFinite())
     throw std::invalid_argument("pose graph constraint " + std::to_string(constraint.from) + " -> " +
                                 std::to_string(constraint.to) + ": covariance is not positive definite");
   // information = L L^T, so |L^T e|^2 = e^T information e.

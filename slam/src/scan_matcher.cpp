@@ -11,6 +11,8 @@ ScanMatcher::ScanMatcher(const ScanMatcherConfig& config) : config_(config) {
 }
 
 ScanMatcher::~ScanMatcher() = default;
+ScanMatcher::ScanMatcher(ScanMatcher&&) noexcept = default;
+ScanMatcher& ScanMatcher::operator=(ScanMatcher&&) noexcept = default;
 
 void ScanMatcher::setReference(const PolarScan& reference) {
   if (robust_) {

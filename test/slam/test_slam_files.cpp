@@ -121,7 +121,7 @@ PolarScan wallScan() {
 
 TEST(OccupancyGrid, RayCastingMarksTheWallAndTheFreeSpace) {
   OccupancyGrid grid;
-  grid.build({wallScan(), wallScan()}, {Pose2::Zero(), Pose2::Zero()});
+  grid.build(std::vector<PolarScan>(4, wallScan()), std::vector<Pose2>(4, Pose2::Zero()));  // 4 misses: p < 0.196
   const Eigen::Vector2i wall = grid.cellOf(Eigen::Vector2d(3.0, 0.5));
   const Eigen::Vector2i free = grid.cellOf(Eigen::Vector2d(1.5, 0.5));
   const Eigen::Vector2i behind = grid.cellOf(Eigen::Vector2d(3.6, 0.5));

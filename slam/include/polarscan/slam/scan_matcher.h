@@ -49,6 +49,8 @@ class ScanMatcher {
  public:
   explicit ScanMatcher(const ScanMatcherConfig& config = ScanMatcherConfig());
   ~ScanMatcher();
+  ScanMatcher(ScanMatcher&&) noexcept;
+  ScanMatcher& operator=(ScanMatcher&&) noexcept;
 
   /** \brief Makes `reference` the scan matched against; its preprocessing is cached until the next call.
     * \throws std::invalid_argument when the PSM parameters resolved for its grid are out of range. */
