@@ -41,6 +41,10 @@ void addInputOptions(CommandLine& cl) {
        "psm | psm+moved (the robust pipeline: remove what moved, rematch) | psm+restore+moved (restore it)")
       ("keyframe-distance", po::value<double>()->default_value(0.3), "new keyframe after this distance [m]")
       ("keyframe-angle", po::value<double>()->default_value(10.0), "new keyframe after this turn [deg]")
+      ("odometry-noise", po::value<std::string>()->default_value("0.005,0.02,1,0.1"),
+       "wheel odometry noise T,TM,R,RR: sigma_t = T + TM * distance [m], sigma_theta = R [deg] + RR * turn "
+       "(fused with each match within a 3-dof chi^2 gate of 11.34)")
+      ("no-odometry-fusion", po::bool_switch(), "use the log's odometry as motion prior only, never fuse it")
       ("map-resolution", po::value<double>()->default_value(0.05), "occupancy grid cell [m]")
       ("quiet", po::bool_switch(), "no summary on stdout");
   addMatcherOptions(cl);
@@ -82,6 +86,17 @@ slam::SlamConfig slamConfig(const CommandLine& cl, bool closures) {
   config.loop_closure.matcher = config.odometry.matcher;
   config.odometry.keyframe_distance = cl.get<double>("keyframe-distance");
   config.odometry.keyframe_angle = cl.get<double>("keyframe-angle") * kDegToRad;
+  const std::vector<std::string> noise = splitList(cl.get<std::string>("odometry-noise"));
+  try {
+    if (noise.size() != 4) throw std::invalid_argument("four values");
+    config.odometry.odometry_sigma_translation = std::stod(noise[0]);
+    config.odometry.odometry_sigma_per_metre = std::stod(noise[1]);
+    config.odometry.odometry_sigma_rotation = std::stod(noise[2]) * kDegToRad;
+    config.odometry.odometry_sigma_per_radian = std::stod(noise[3]);
+  } catch (const std::exception&) {
+    throw UsageError("--odometry-noise '" + cl.get<std::string>("odometry-noise") + "': expected T,TM,R,RR");
+  }
+  config.odometry.fuse_odometry = !cl.get<bool>("no-odometry-fusion");
   if (closures) {
     config.loop_closure.search_radius = cl.get<double>("search-radius");
     config.loop_closure.max_search_radius = std::max(config.loop_closure.max_search_radius, config.loop_closure.search_radius);
