@@ -3,7 +3,8 @@
 # relations among them, Kuemmerle et al. 2009) are matched with PSM, the robust pipeline (psm+moved), PSM
 # after the paper's scan restoration (linear interpolation) and PCL's ICP, each from the odometry guess;
 # every match is printed beside the ground-truth relation, then each method's summary (Kuemmerle's
-# relation metric).
+# relation metric). Then SLAM on the whole bundled MIT CSAIL log (scripts/slam-main-job.sh): the map and the
+# errors of the log's odometry, PSM odometry and SLAM on all 1172 relations.
 #
 # usage: scripts/main-job.sh [METHODS]   (default psm,psm+moved,psm+linear,icp; build first: scripts/build.sh)
 # The binary is build/apps/polarscan, or $POLARSCAN if set.
@@ -48,3 +49,5 @@ awk -F'\t' -v methods="odometry,$methods" '
   }' "$per_pair"
 echo
 cat "$summary"
+echo
+bash scripts/slam-main-job.sh
