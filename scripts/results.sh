@@ -91,9 +91,12 @@ else
   echo "results: $shared/leg_tracker_people absent, stationary bags skipped" >&2
 fi
 
-# 4. Benchmarks (Google Benchmark; ratios against PCL ICP measured in the same run).
+# 4. SLAM (issue 9): MIT CSAIL on all relations, the choices of docs/slam.md, Radish ATE/RPE and maps.
+POLARSCAN="$bin" POLARSCAN_SHARED_DATA="$shared" run bash scripts/slam-results.sh
+
+# 5. Benchmarks (Google Benchmark; ratios against PCL ICP measured in the same run).
 if [ "${1:-}" != "--no-bench" ]; then
-  for b in psm_bench restoration_bench robust_bench matrix_bench; do
+  for b in psm_bench restoration_bench robust_bench matrix_bench slam_bench; do
     run "build/bench/$b" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true --benchmark_color=false |
       sed 's/\x1b\[[0-9;]*m//g' >"$out/$b.txt"  # some of the benches print colour codes regardless
   done

@@ -38,7 +38,7 @@ void addInputOptions(CommandLine& cl) {
        "GMapping-corrected Radish log instead of LOG: its keyframes, with the raw odometry as prior")
       ("out", po::value<std::string>(), "output directory (created)")
       ("matcher", po::value<std::string>()->default_value("psm"),
-       "psm | psm+moved (the robust pipeline: remove what moved, rematch) | psm+restore+moved (restore it)")
+       "psm | psm+moved (the robust pipeline: remove what moved, rematch) | psm+linear+moved (restore it, linear interpolation)")
       ("keyframe-distance", po::value<double>()->default_value(0.3), "new keyframe after this distance [m]")
       ("keyframe-angle", po::value<double>()->default_value(10.0), "new keyframe after this turn [deg]")
       ("odometry-noise", po::value<std::string>()->default_value("0.005,0.02,1,0.1"),
@@ -73,9 +73,9 @@ slam::ScanMatcherConfig matcherConfig(const CommandLine& cl) {
   config.psm = m.psm;
   config.sensor = m.psm_sensor;
   const std::string matcher = cl.get<std::string>("matcher");
-  requireChoice(matcher, {"psm", "psm+moved", "psm+restore+moved"}, "--matcher");
+  requireChoice(matcher, {"psm", "psm+moved", "psm+linear+moved"}, "--matcher");
   config.robust = matcher != "psm";
-  if (matcher == "psm+restore+moved") config.robust_config.handling = MovedTargetHandling::kRestore;
+  if (matcher == "psm+linear+moved") config.robust_config.handling = MovedTargetHandling::kRestore;
   return config;
 }
 

@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# The SLAM part of scripts/results.sh (issue 9): MIT CSAIL (bundled whole log) on all 1172 relations for the
+# log's odometry, PSM odometry and SLAM, and the choices of docs/slam.md one at a time; the Radish logs
+# acapulco and edmonton (../shared/data or $POLARSCAN_SHARED_DATA): ATE and RPE against GMapping's corrected
+# poses for the log's odometry, odometry and SLAM with psm, psm+moved and psm+linear+moved, and their maps
+# (docs/figures/slam-<log>-<matcher>.png, the paper's Fig. 17 side by side in the README).
+#
+# usage: scripts/slam-results.sh    (build first: scripts/build.sh; about 2 minutes)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin="${POLARSCAN:-build/apps/polarscan}"
+shared="${POLARSCAN_SHARED_DATA:-../shared/data}"
+out=docs/results
+figs=docs/figures
+mkdir -p "$out" "$figs"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+run() { echo "+ $*" >&2; "$@"; }
+log=data/mit-csail/mit-csail_FLASER.clf.gz
+relations=data/mit-csail/mit-csail.relations
+
+# 1. MIT CSAIL, all relations: the main job, then one choice changed at a time.
+OUT="$work/mit" POLARSCAN="$bin" run bash scripts/slam-main-job.sh >"$out/slam-mit-csail.txt"
+cp "$work/mit/map.png" "$figs/slam-mit-csail.png"
+cp "$work/mit/map.svg" "$figs/slam-mit-csail.svg"
+{
+  echo "# MIT CSAIL, all 1172 relations: SLAM with one choice changed at a time (docs/slam.md)"
+  printf "%-34s %10s %10s %10s %10s  %s\n" variant mean_t_cm std_t_cm mean_r_deg std_r_deg "slam time"
+  for variant in "default:" "no odometry fusion:--no-odometry-fusion" "keyframe distance 0.2 m:--keyframe-distance 0.2" \
+    "keyframe distance 0.5 m:--keyframe-distance 0.5" "keyframe angle 5 deg:--keyframe-angle 5" \
+    "keyframe angle 20 deg:--keyframe-angle 20" "search radius 1 m:--search-radius 1" "search radius 4 m:--search-radius 4" \
+    "max candidates 2:--max-candidates 2" "max candidates 10:--max-candidates 10" \
+    "odometry noise x0.4:--odometry-noise 0.002,0.008,0.4,0.04" "odometry noise x2.5:--odometry-noise 0.0125,0.05,2.5,0.25" \
+    "matcher psm+moved:--matcher psm+moved" "matcher psm+linear+moved:--matcher psm+linear+moved"; do
+    # shellcheck disable=SC2086  # the options are words
+    time=$("$bin" slam "$log" --out "$work/variant" ${variant#*:} | awk '$1 == "time" { print $2 " s" }')
+    "$bin" eval --trajectory "$work/variant/trajectory.tsv" --relations "$relations" |
+      awk -v name="${variant%%:*}" -v time="$time" '$1 == "relations" { printf "%-34s %10s %10s %10s %10s  %s\n", name, $3, $4, $6, $7, time }'
+  done
+} >"$out/slam-mit-csail-choices.txt"
+
+# 2. Radish: acapulco and edmonton (crowded), keyframes of the GMapping-corrected logs.
+if [ -d "$shared/radish-corrected" ]; then
+  {
+    echo "# Radish keyframe logs: ATE (after rigid alignment) and RPE (consecutive keyframes) against GMapping's corrected poses"
+    printf "%-10s %-26s %10s %10s %10s %10s\n" log trajectory ate_rmse_m rpe_t_cm rpe_r_deg closures
+    for name in acapulco edmonton; do
+      kf="$shared/radish-corrected/$name-corrected.log.gz"
+      "$bin" odometry --keyframes "$kf" --out "$work/$name-odo" --quiet
+      row() {
+        "$bin" eval --trajectory "$2" --keyframes "$kf" |
+          awk -v lg="$name" -v t="$1" -v c="$3" '$1 == "ate_rmse_m" { ate = $2 } $1 == "rpe" { printf "%-10s %-26s %10.3f %10s %10s %10s\n", lg, t, ate, $3, $6, c }'
+      }
+      row "log odometry" "$work/$name-odo/log_odometry.tsv" "-"
+      for matcher in psm psm+moved psm+linear+moved; do
+        "$bin" odometry --keyframes "$kf" --matcher "$matcher" --out "$work/$name-$matcher-odo" --quiet
+        row "odometry $matcher" "$work/$name-$matcher-odo/trajectory.tsv" "-"
+        closures=$("$bin" slam --keyframes "$kf" --matcher "$matcher" --out "$work/$name-$matcher" | awk '$1 == "closures" { print $2 }')
+        row "slam $matcher" "$work/$name-$matcher/trajectory.tsv" "$closures"
+        cp "$work/$name-$matcher/map.png" "$figs/slam-$name-$matcher.png"
+      done
+    done
+  } >"$out/slam-radish.txt"
+else
+  echo "slam-results: $shared/radish-corrected absent, Radish skipped" >&2
+fi
+echo "slam-results: written to $out/slam-*.txt and $figs/slam-*.png" >&2
