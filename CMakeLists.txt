@@ -42,6 +42,7 @@ add_subdirectory(filters)
 add_subdirectory(robust)
 add_subdirectory(io)
 add_subdirectory(evaluation)
+add_subdirectory(slam)
 add_subdirectory(parameters)
 add_subdirectory(apps)
 
