@@ -11,6 +11,7 @@ enum ExitStatus : int {
   kExitOk = 0,            ///< success
   kExitNotConverged = 1,  ///< a match did not converge
   kExitBadInput = 2,      ///< bad input or usage
+  kExitSkipped = 3,       ///< done, but some inputs could not be read and were skipped (eval; reported)
 };
 
 /** \brief Runs one subcommand; args[0] is the subcommand's name. Returns an ExitStatus. */

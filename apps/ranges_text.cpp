@@ -36,7 +36,7 @@ bool RangesTextReader::nextDataLine(std::vector<double>& values) {
     do {
       char* end = nullptr;
       const double v = std::strtod(field.c_str(), &end);
-      if (*end != '\0')
+      if (end != field.c_str() + field.size())  // a NUL inside the field is not its end
         throw io::FormatError(path_, line_, "field " + std::to_string(values.size() + 1) + ": expected a number, got '" +
                                                 field + "'");
       values.push_back(v);
@@ -56,6 +56,14 @@ bool RangesTextReader::next(io::LaserScan& scan) {
                                             " ranges, got " + std::to_string(ranges.size()));
   scan = header_;
   scan.ranges.assign(ranges.begin(), ranges.end());
+  if (scans_ == 0) {  // the header's grid with this many beams: within 360 deg, at most kMaxBeamCount beams
+    try {
+      scan.geometry().validate();
+    } catch (const ScanModelError& e) {
+      throw io::FormatError(path_, line_, "scan 0: " + std::to_string(ranges.size()) + " ranges on the header's grid: " +
+                                              e.what());
+    }
+  }
   scan.timestamp = static_cast<double>(scans_);
   beams_ = ranges.size();
   ++scans_;

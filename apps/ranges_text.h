@@ -27,8 +27,9 @@ class RangesTextReader {
   explicit RangesTextReader(const std::string& path);
 
   /** \brief Reads the next scan (timestamp = its 0-based scan number). \return false at the end of the file.
-    * \throws io::FormatError "file:line: ..." on a non-numeric field or a line whose beam count differs from
-    *         the first scan's. */
+    * \throws io::FormatError "file:line: ..." on a non-numeric field, a line whose beam count differs from
+    *         the first scan's, or a first scan whose beams do not fit the header's grid (more than 360 deg,
+    *         more than ScanGeometry::kMaxBeamCount beams). */
   bool next(io::LaserScan& scan);
 
   /** \brief 1-based line number of the last line read. */

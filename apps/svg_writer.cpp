@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <stdexcept>
+
+#include <polarscan/io/atomic_file.h>
+#include <polarscan/io/format_error.h>
 
 namespace polarscan {
 namespace apps {
@@ -147,10 +149,13 @@ std::string SvgCanvas::str() const {
 }
 
 void SvgCanvas::save(const std::string& path) const {
-  std::ofstream out(path);
-  out << str();
-  out.flush();
-  if (!out) throw std::runtime_error("cannot write SVG file '" + path + "'");
+  io::AtomicFile out(path);
+  out.stream() << str();
+  try {
+    out.commit();
+  } catch (const io::FormatError&) {
+    throw std::runtime_error("cannot write SVG file '" + path + "'");
+  }
 }
 
 }  // namespace apps

@@ -1,11 +1,14 @@
 // `polarscan convert`: CARMEN logs, ranges text and ROS bags to one scan PCD per scan; PCD to PCD (issues 2, 4).
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <limits>
+#include <map>
+#include <memory>
 
+#include <polarscan/io/atomic_file.h>
 #include <polarscan/io/carmen_log.h>
+#include <polarscan/io/format_error.h>
 #include <polarscan/io/scan_pcd.h>
 #if POLARSCAN_WITH_ROSBAG
 #include <polarscan/io/rosbag_scans.h>
@@ -22,40 +25,71 @@ namespace polarscan {
 namespace apps {
 namespace {
 
-/** \brief Where scans go: DIR/<prefix>NNNNN.pcd plus the index DIR/scans.tsv. */
+/** \brief Where scans go: DIR/<prefix>NNNNN.pcd plus the index DIR/scans.tsv and companion tables such as
+  * DIR/odometry.tsv. All or nothing: each scan is written atomically, the tables go to temporary files
+  * that finish() renames into place, and a conversion that fails before finish() has its scans removed
+  * by the destructor (and DIR too when it created it), so a failed convert leaves no partial output. */
 class ScanDirectory {
  public:
   ScanDirectory(const std::string& dir, const std::string& prefix, bool binary, const std::string& index_header)
-      : dir_(dir), prefix_(prefix), binary_(binary) {
+      : dir_(dir), prefix_(prefix), binary_(binary), created_dir_(!std::filesystem::exists(dir)) {
     makeOutputDirectory(dir);
-    index_path_ = (std::filesystem::path(dir) / "scans.tsv").string();
-    index_.open(index_path_);
-    index_ << "file\t" << index_header << "\n";
+    index_ = std::make_unique<io::AtomicFile>((std::filesystem::path(dir) / "scans.tsv").string());
+    index_->stream() << "file\t" << index_header << "\n";
+  }
+
+  ~ScanDirectory() {
+    if (finished_) return;
+    companions_.clear();  // removes their temporary files
+    index_.reset();
+    std::error_code ignored;
+    for (const std::string& path : written_) std::filesystem::remove(path, ignored);
+    if (created_dir_) std::filesystem::remove(dir_, ignored);  // only when empty
   }
 
   /** \brief Writes the next scan and its index row (`columns`, tab-separated, after the file name). */
   void add(const io::LaserScan& scan, const std::string& columns) {
-    const std::string path = numberedScanPath(dir_, prefix_, count_++);
+    const std::string path = numberedScanPath(dir_, prefix_, written_.size());
     saveLaserScan(path, scan, binary_);
-    index_ << std::filesystem::path(path).filename().string() << "\t" << columns << "\n";
+    written_.push_back(path);
+    index_->stream() << std::filesystem::path(path).filename().string() << "\t" << columns << "\n";
   }
 
-  /** \brief Flushes the index and prints a summary. \throws UsageError when the index cannot be written. */
+  /** \brief The table DIR/`name`, opened with `header` on first use; written by finish(). */
+  std::ostream& companion(const std::string& name, const std::string& header) {
+    auto& file = companions_[name];
+    if (!file) {
+      file = std::make_unique<io::AtomicFile>((std::filesystem::path(dir_) / name).string());
+      file->stream() << header << "\n";
+    }
+    return file->stream();
+  }
+
+  /** \brief Puts the index and the companion tables in place and prints a summary.
+    * \throws UsageError when a table cannot be written. */
   void finish() {
-    index_.flush();
-    if (!index_) throw UsageError("cannot write '" + index_path_ + "'");
-    std::cout << "wrote " << count_ << " scans to " << dir_ << " (index " << index_path_ << ")\n";
+    try {
+      for (auto& [name, file] : companions_) file->commit();
+      index_->commit();
+    } catch (const io::FormatError& e) {
+      throw UsageError(e.what());
+    }
+    finished_ = true;
+    std::cout << "wrote " << written_.size() << " scans to " << dir_ << " (index " << index_->path() << ")\n";
+    for (const auto& [name, file] : companions_) std::cout << "wrote " << file->path() << "\n";
   }
 
-  std::size_t count() const { return count_; }
+  std::size_t count() const { return written_.size(); }
 
  private:
   std::string dir_;
   std::string prefix_;
   bool binary_;
-  std::string index_path_;
-  std::ofstream index_;
-  std::size_t count_ = 0;
+  bool created_dir_;
+  bool finished_ = false;
+  std::unique_ptr<io::AtomicFile> index_;
+  std::map<std::string, std::unique_ptr<io::AtomicFile>> companions_;
+  std::vector<std::string> written_;
 };
 
 std::string formatFields(std::initializer_list<double> values) {
@@ -72,8 +106,6 @@ void convertCarmen(const std::string& log, const CommandLine& cl, ScanDirectory&
   io::CarmenLogOptions options;
   if (cl.has("max-range")) options.max_range = cl.get<float>("max-range");
   io::CarmenLogReader reader(log, options);
-  const std::string odom_path = (std::filesystem::path(cl.get<std::string>("out")) / "odometry.tsv").string();
-  std::ofstream odometry;
   io::CarmenRecord r;
   while (out.count() < limit && reader.next(r)) {
     if (r.hasScan()) {
@@ -81,16 +113,8 @@ void convertCarmen(const std::string& log, const CommandLine& cl, ScanDirectory&
                           formatFields({r.timestamp, r.laser.x, r.laser.y, r.laser.theta, r.odom.x, r.odom.y, r.odom.theta}));
       continue;
     }
-    if (!odometry.is_open()) {
-      odometry.open(odom_path);
-      odometry << "line\ttimestamp\tx\ty\ttheta\n";
-    }
-    odometry << r.line << "\t" << formatFields({r.timestamp, r.odom.x, r.odom.y, r.odom.theta}) << "\n";
-  }
-  if (odometry.is_open()) {
-    odometry.flush();
-    if (!odometry) throw UsageError("cannot write '" + odom_path + "'");
-    std::cout << "wrote odometry to " << odom_path << "\n";
+    out.companion("odometry.tsv", "line\ttimestamp\tx\ty\ttheta")
+        << r.line << "\t" << formatFields({r.timestamp, r.odom.x, r.odom.y, r.odom.theta}) << "\n";
   }
 }
 
@@ -142,7 +166,9 @@ int runConvert(const std::vector<std::string>& args) {
       "      OUT/scans.tsv lists file and line.\n"
       "  pcd (.pcd): one scan PCD to another (OUT is a file): ASCII, or binary with --binary.\n"
       "  bag (.bag, or --bag BAG): every sensor_msgs/LaserScan on --topic becomes OUT/scan_NNNNN.pcd;\n"
-      "      OUT/scans.tsv lists file and timestamp [s].");
+      "      OUT/scans.tsv lists file and timestamp [s].\n"
+      "All or nothing: on an error (a bad line names file and line) the scans written so far are removed and\n"
+      "no scans.tsv is left; every file appears complete or not at all (written, then renamed).");
   cl.positional("INPUT", "the file to convert (omit with --bag)", false);
   cl.options()
       ("out", po::value<std::string>()->required(), "output directory (a file for pcd input); created if missing")

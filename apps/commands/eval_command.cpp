@@ -15,6 +15,8 @@
 #include <polarscan/evaluation/evaluate.h>
 #include <polarscan/evaluation/method.h>
 #include <polarscan/evaluation/metrics.h>
+#include <polarscan/io/atomic_file.h>
+#include <polarscan/io/format_error.h>
 
 #include "cli_options.h"
 #include "matcher_options.h"
@@ -51,8 +53,7 @@ EvalSet loadSet(const CommandLine& cl) {
   if (cl.has("pairs")) {
     set.mode = "pairs";
     set.source = cl.get<std::string>("pairs");
-    set.pairs = evaluation::loadPairDirectory(set.source, limit);
-    set.stats.candidates = set.stats.kept = set.pairs.size();
+    set.pairs = evaluation::loadPairDirectory(set.source, limit, &set.stats);
   } else if (cl.has("log")) {
     if (!cl.has("relations")) throw UsageError("--log needs --relations REL");
     set.mode = "relations";
@@ -78,7 +79,11 @@ EvalSet loadSet(const CommandLine& cl) {
     requireInputFile(set.source, "--bag");
     set.pairs = evaluation::loadStationaryBagPairs(set.source, cl.get<std::string>("topic"), limit, &set.stats);
   }
-  if (set.pairs.empty()) throw UsageError(set.source + ": no scan pairs to evaluate");
+  if (set.pairs.empty())
+    throw UsageError(set.source + ": no scan pairs to evaluate" +
+                     (set.stats.skipped.empty() ? std::string()
+                                                : " (" + std::to_string(set.stats.skipped.size()) +
+                                                      " skipped, the first: " + set.stats.skipped.front().reason + ")"));
   return set;
 }
 
@@ -119,7 +124,11 @@ void printTable(const EvalSet& set, const std::vector<Summary>& summaries) {
     std::printf(" (of %zu relations: %zu too far apart, %zu without a scan)", set.stats.candidates,
                 set.stats.too_far_apart, set.stats.scan_not_found);
   if (set.stats.without_odometry > 0) std::printf(" (%zu without odometry: guess 0)", set.stats.without_odometry);
-  std::printf("\n# errors are |t_est - t_true| and |theta_est - theta_true|; a failed match counts as failed and its "
+  if (!set.stats.skipped.empty()) std::printf(", %zu skipped (unreadable)", set.stats.skipped.size());
+  std::printf("\n");
+  for (const auto& skipped : set.stats.skipped)
+    std::printf("# skipped %s: %s\n", skipped.item.c_str(), skipped.reason.c_str());
+  std::printf("# errors are |t_est - t_true| and |theta_est - theta_true|; a failed match counts as failed and its "
               "error is the guess's\n");
   std::printf("%-16s %-12s %6s %6s", "method", "family", "pairs", "conv%");
   for (const auto& t : summaries.front().thresholds) std::printf(" %13s", ("ok@" + t.label()).c_str());
@@ -158,6 +167,12 @@ std::string summaryJson(const Summary& s) {
 void printJson(const EvalSet& set, const std::vector<Summary>& summaries) {
   std::string array;
   for (const auto& s : summaries) array += (array.empty() ? "" : ",") + summaryJson(s);
+  std::string skipped;
+  for (const auto& k : set.stats.skipped) {
+    JsonObject item;
+    item.addString("item", k.item).addString("reason", k.reason);
+    skipped += (skipped.empty() ? "" : ",") + item.str();
+  }
   JsonObject json;
   json.addString("mode", set.mode)
       .addString("source", set.source)
@@ -165,12 +180,15 @@ void printJson(const EvalSet& set, const std::vector<Summary>& summaries) {
       .addInteger("too_far_apart", static_cast<std::int64_t>(set.stats.too_far_apart))
       .addInteger("scan_not_found", static_cast<std::int64_t>(set.stats.scan_not_found))
       .addInteger("without_odometry", static_cast<std::int64_t>(set.stats.without_odometry))
+      .addInteger("skipped", static_cast<std::int64_t>(set.stats.skipped.size()))
+      .addRaw("skipped_inputs", "[" + skipped + "]")
       .addRaw("summaries", "[" + array + "]");
   std::cout << json.str() << std::endl;
 }
 
 void writePerPair(const std::string& path, const std::vector<PairResult>& results) {
-  std::ofstream out(path);
+  io::AtomicFile file(path);
+  std::ofstream& out = file.stream();
   out << "id\tmethod\tx\ty\ttheta\tconverged\tmatch_us\trestore_us\terr_t\terr_theta\n";
   char line[256];
   for (const auto& r : results) {
@@ -180,8 +198,11 @@ void writePerPair(const std::string& path, const std::vector<PairResult>& result
                   r.outcome.restore_us, e.translation, e.rotation);
     out << r.id << '\t' << r.method << line;
   }
-  out.flush();
-  if (!out) throw UsageError("cannot write --per-pair file '" + path + "'");
+  try {
+    file.commit();
+  } catch (const io::FormatError&) {
+    throw UsageError("cannot write --per-pair file '" + path + "'");
+  }
 }
 
 int runEval(const std::vector<std::string>& args) {
@@ -201,7 +222,8 @@ int runEval(const std::vector<std::string>& args) {
                  "  --keyframes LOG    consecutive keyframes of a GMapping-corrected log (.gz read directly):\n"
                  "                     corrected poses as truth, raw ODOM lines as guess (see docs/evaluation.md)\n"
                  "  --bag --stationary every scan of a still scanner against the first: the error is the motion\n"
-                 "Exit status: 0 done, 2 bad input or usage.");
+                 "A pair, relation or scan that cannot be read is skipped (listed in the summary) and the rest\n"
+                 "is evaluated. Exit status: 0 done, 2 bad input or usage, 3 done but some inputs were skipped.");
   cl.options()
       ("pairs", po::value<std::string>(), "simulated pair directory")
       ("log", po::value<std::string>(), "CARMEN log (FLASER with odometry)")
@@ -253,6 +275,11 @@ int runEval(const std::vector<std::string>& args) {
     printJson(set, summaries);
   else
     printTable(set, summaries);
+  if (!set.stats.skipped.empty()) {
+    std::fprintf(stderr, "polarscan eval: %zu unreadable input(s) skipped (see the summary)\n",
+                 set.stats.skipped.size());
+    return kExitSkipped;
+  }
   return kExitOk;
 }
 

@@ -12,6 +12,8 @@
 #include <polarscan/evaluation/method_runner.h>
 #include <polarscan/evaluation/metrics.h>
 #include <polarscan/filters/scan_restoration.h>
+#include <polarscan/io/atomic_file.h>
+#include <polarscan/io/format_error.h>
 
 #include "cli_options.h"
 #include "command_registry.h"
@@ -78,10 +80,13 @@ std::string sideBySide(const std::vector<SvgCanvas>& panels) {
 }
 
 void saveText(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  out.flush();
-  if (!out) throw UsageError("cannot write '" + path + "'");
+  io::AtomicFile out(path);
+  out.stream() << text;
+  try {
+    out.commit();
+  } catch (const io::FormatError&) {
+    throw UsageError("cannot write '" + path + "'");
+  }
 }
 
 std::string poseLabel(const std::string& name, const evaluation::MatchOutcome& o, const Eigen::Vector3d* truth) {

@@ -200,6 +200,7 @@ int runRestore(const std::vector<std::string>& args) {
   } else {
     filter.setInputCloud(input);
     filter.filter(output);
+    if (!filter.getFailureMessage().empty()) throw UsageError(in_path + ": " + filter.getFailureMessage());
   }
   io::saveScanPCD(out_path, output, in.geometry, cl.get<bool>("binary"));
   printReport(*diagnostics, in.geometry);

@@ -1,9 +1,10 @@
 // `polarscan simulate`: ray-cast scan pairs of dynamic indoor scenes with known relative poses (issue 4).
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
+#include <polarscan/io/atomic_file.h>
+#include <polarscan/io/format_error.h>
 #include <polarscan/simulation/pair_generator.h>
 #include <polarscan/simulation/truth_table.h>
 
@@ -102,10 +103,13 @@ int runSimulate(const std::vector<std::string>& args) {
     rows.push_back(simulation::truthRow(pair));
   }
   const std::string truth_path = (std::filesystem::path(dir) / "truth.tsv").string();
-  std::ofstream truth(truth_path);
-  simulation::writeTruthTable(truth, rows);
-  truth.flush();
-  if (!truth) throw UsageError("cannot write '" + truth_path + "'");
+  io::AtomicFile truth(truth_path);
+  simulation::writeTruthTable(truth.stream(), rows);
+  try {
+    truth.commit();
+  } catch (const io::FormatError&) {
+    throw UsageError("cannot write '" + truth_path + "'");
+  }
   std::cout << "wrote " << pairs << " pairs (" << config.sensor.geometry.beam_count << " beams) and " << truth_path
             << "\n";
   return kExitOk;

@@ -67,6 +67,9 @@ ScanGeometry inferGrid(const CloudBearings& b, std::size_t cloud_size, double to
       throw ScanModelError("bearings are not on a regular grid: the step before point " + std::to_string(b.index[k]) +
                            " is " + std::to_string(q) + " times the smallest step");
     beam[k] = beam[k - 1] + whole;
+    if (beam[k] >= static_cast<double>(ScanGeometry::kMaxBeamCount))  // before the cast below overflows
+      throw ScanModelError("bearings imply a grid of more than " + std::to_string(ScanGeometry::kMaxBeamCount) +
+                           " beams (the smallest bearing step is " + std::to_string(step) + " rad)");
   }
   return fitGrid(beam, b.bearing, static_cast<std::size_t>(beam.back()) + 1, tolerance);
 }

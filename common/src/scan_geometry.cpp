@@ -13,7 +13,7 @@ long ScanGeometry::beamIndex(double b) const {
 
 bool ScanGeometry::isValid() const {
   return std::isfinite(angle_min) && std::isfinite(angle_increment) && angle_increment > 0.0 &&
-         beam_count >= 2 && (beam_count - 1) * angle_increment <= 2.0 * M_PI + 1e-9;
+         beam_count >= 2 && beam_count <= kMaxBeamCount && (beam_count - 1) * angle_increment <= 2.0 * M_PI + 1e-9;
 }
 
 void ScanGeometry::validate() const {
@@ -21,6 +21,9 @@ void ScanGeometry::validate() const {
   if (!std::isfinite(angle_increment) || angle_increment <= 0.0)
     throw ScanModelError("scan geometry: angle_increment must be > 0 rad, got " + std::to_string(angle_increment));
   if (beam_count < 2) throw ScanModelError("scan geometry: beam_count must be >= 2, got " + std::to_string(beam_count));
+  if (beam_count > kMaxBeamCount)
+    throw ScanModelError("scan geometry: " + std::to_string(beam_count) + " beams is more than the " +
+                         std::to_string(kMaxBeamCount) + " a scan may have");
   if ((beam_count - 1) * angle_increment > 2.0 * M_PI + 1e-9)
     throw ScanModelError("scan geometry: field of view exceeds 360 deg");
 }

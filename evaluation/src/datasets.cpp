@@ -40,6 +40,22 @@ bool samePose(const io::Pose2D& a, const io::Pose2D& b) {
 
 bool full(const std::vector<EvalPair>& pairs, std::size_t limit) { return limit > 0 && pairs.size() >= limit; }
 
+/** \brief Runs `read`; when it throws, records the error as a skipped `item` and returns false, or without
+  * `skipped` rethrows it (the bad-input policy of docs/reliability.md). */
+template <typename Read>
+bool readOrSkip(std::vector<SkippedInput>* skipped, const std::string& item, Read&& read) {
+  try {
+    read();
+    return true;
+  } catch (const std::exception& e) {
+    if (!skipped) throw;
+    skipped->push_back({item, e.what()});
+    return false;
+  }
+}
+
+std::vector<SkippedInput>* skippedOf(LoadStats* stats) { return stats ? &stats->skipped : nullptr; }
+
 }  // namespace
 
 ScanCloud::Ptr scanCloud(const io::LaserScan& scan) {
@@ -48,22 +64,28 @@ ScanCloud::Ptr scanCloud(const io::LaserScan& scan) {
   return cloud;
 }
 
-std::vector<EvalPair> loadPairDirectory(const std::string& dir, std::size_t limit) {
+std::vector<EvalPair> loadPairDirectory(const std::string& dir, std::size_t limit, LoadStats* stats) {
+  if (stats) *stats = LoadStats();
   std::vector<EvalPair> pairs;
   for (const auto& row : simulation::readTruthTable(dir + "/truth.tsv")) {
     if (full(pairs, limit)) break;
+    if (stats) ++stats->candidates;
     EvalPair pair;
     pair.id = row.id;
     pair.family = row.family;
     pair.truth = {row.dx, row.dy, row.dtheta};
     auto reference = std::make_shared<ScanCloud>();
     auto current = std::make_shared<ScanCloud>();
-    io::loadScanPCD(dir + "/" + row.id + "_ref.pcd", *reference);
-    io::loadScanPCD(dir + "/" + row.id + "_cur.pcd", *current);
+    const bool read = readOrSkip(skippedOf(stats), row.id, [&] {
+      io::loadScanPCD(dir + "/" + row.id + "_ref.pcd", *reference);
+      io::loadScanPCD(dir + "/" + row.id + "_cur.pcd", *current);
+    });
+    if (!read) continue;
     pair.reference = reference;
     pair.current = current;
     pairs.push_back(std::move(pair));
   }
+  if (stats) stats->kept = pairs.size();
   return pairs;
 }
 
@@ -73,7 +95,9 @@ std::vector<EvalPair> relationPairs(const std::vector<io::CarmenRecord>& scans,
   if (!(max_gap > 0.0)) throw std::invalid_argument("max_gap must be > 0 s, got " + std::to_string(max_gap));
   LoadStats local;
   LoadStats& s = stats ? *stats : local;
+  std::vector<SkippedInput> skipped = std::move(s.skipped);  // what the caller's reading skipped stays
   s = LoadStats();
+  s.skipped = std::move(skipped);
   std::vector<EvalPair> pairs;
   std::vector<ScanCloud::ConstPtr> clouds(scans.size());
   auto cloudOf = [&](long i) {
@@ -95,8 +119,11 @@ std::vector<EvalPair> relationPairs(const std::vector<io::CarmenRecord>& scans,
     }
     EvalPair pair;
     pair.id = formatStamp(relation.t1) + "-" + formatStamp(relation.t2);
-    pair.reference = cloudOf(i1);
-    pair.current = cloudOf(i2);
+    const bool read = readOrSkip(skippedOf(stats), "pair " + pair.id, [&] {
+      pair.reference = cloudOf(i1);
+      pair.current = cloudOf(i2);
+    });
+    if (!read) continue;
     pair.guess = between(scans[i1].odom, scans[i2].odom);
     pair.truth = {relation.x, relation.y, relation.yaw};
     pairs.push_back(std::move(pair));
@@ -107,20 +134,37 @@ std::vector<EvalPair> relationPairs(const std::vector<io::CarmenRecord>& scans,
 
 std::vector<EvalPair> loadRelationPairs(const std::string& log, const std::string& relations, double max_gap,
                                         std::size_t limit, LoadStats* stats) {
+  if (stats) *stats = LoadStats();
+  std::vector<SkippedInput>* skipped = skippedOf(stats);
+  std::vector<std::string> bad_relations;
+  const std::vector<io::Relation> read_relations = io::readRelations(relations, stats ? &bad_relations : nullptr);
+  for (const std::string& reason : bad_relations) stats->skipped.push_back({"relation", reason});
+  // The log streams past: only scans a relation may use are kept, so memory grows with the relations, not
+  // with the log (a log of 10^6 scans, docs/reliability.md).
+  std::vector<double> wanted;
+  for (const io::Relation& r : read_relations) wanted.insert(wanted.end(), {r.t1, r.t2});
+  std::sort(wanted.begin(), wanted.end());
   std::vector<io::CarmenRecord> scans;
   io::CarmenLogReader reader(log);
   io::CarmenRecord record;
-  while (reader.next(record))
-    if (record.hasScan()) scans.push_back(record);
+  for (bool more = true; more;) {
+    readOrSkip(skipped, "scan", [&] {
+      more = reader.next(record);
+      if (more && record.hasScan() && io::findNearestTimestamp(wanted, record.timestamp) >= 0)
+        scans.push_back(record);
+    });
+  }
   std::stable_sort(scans.begin(), scans.end(),
                    [](const io::CarmenRecord& a, const io::CarmenRecord& b) { return a.timestamp < b.timestamp; });
-  return relationPairs(scans, io::readRelations(relations), max_gap, limit, stats);
+  return relationPairs(scans, read_relations, max_gap, limit, stats);
 }
 
 std::vector<EvalPair> keyframePairs(const std::vector<io::Keyframe>& keyframes, std::size_t limit, LoadStats* stats) {
   LoadStats local;
   LoadStats& s = stats ? *stats : local;
+  std::vector<SkippedInput> skipped = std::move(s.skipped);  // what the caller's reading skipped stays
   s = LoadStats();
+  s.skipped = std::move(skipped);
   std::vector<EvalPair> pairs;
   ScanCloud::ConstPtr reference;
   for (std::size_t k = 1; k < keyframes.size() && !full(pairs, limit); ++k) {
@@ -145,10 +189,16 @@ std::vector<EvalPair> keyframePairs(const std::vector<io::Keyframe>& keyframes, 
 }
 
 std::vector<EvalPair> loadKeyframePairs(const std::string& log, std::size_t limit, LoadStats* stats) {
+  if (stats) *stats = LoadStats();
   std::vector<io::Keyframe> keyframes;
   io::KeyframeReader reader(log);
   io::Keyframe keyframe;
-  while ((limit == 0 || keyframes.size() <= limit) && reader.next(keyframe)) keyframes.push_back(keyframe);
+  for (bool more = true; more && (limit == 0 || keyframes.size() <= limit);) {
+    readOrSkip(skippedOf(stats), "scan", [&] {
+      more = reader.next(keyframe);
+      if (more) keyframes.push_back(keyframe);
+    });
+  }
   return keyframePairs(keyframes, limit, stats);
 }
 
@@ -162,16 +212,23 @@ std::vector<EvalPair> loadStationaryBagPairs(const std::string& bag, const std::
   io::LaserScan scan;
   std::vector<EvalPair> pairs;
   ScanCloud::ConstPtr first;
-  for (std::size_t index = 0; reader.next(scan) && !full(pairs, limit); ++index) {
+  bool more = true;
+  for (std::size_t index = 0; more && !full(pairs, limit); ++index) {
+    ScanCloud::ConstPtr cloud;
+    readOrSkip(skippedOf(stats), "scan " + std::to_string(index), [&] {
+      more = reader.next(scan);
+      if (more) cloud = scanCloud(scan);
+    });
+    if (!cloud) continue;
     if (!first) {
-      first = scanCloud(scan);
+      first = cloud;
       continue;
     }
     ++s.candidates;
     EvalPair pair;
     pair.id = std::to_string(index);
     pair.reference = first;
-    pair.current = scanCloud(scan);
+    pair.current = cloud;
     pairs.push_back(std::move(pair));
   }
   s.kept = pairs.size();

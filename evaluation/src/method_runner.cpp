@@ -113,6 +113,7 @@ struct MethodRunner::Impl {
     if (restoresEachScan()) {
       restoration.setInputCloud(std::make_shared<ScanCloud>(in));
       restoration.filter(out);
+      if (!restoration.getFailureMessage().empty()) throw ScanModelError(restoration.getFailureMessage());
       return;
     }
     out = in;

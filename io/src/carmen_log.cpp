@@ -48,11 +48,19 @@ class Fields {
 
   [[noreturn]] void fail(const std::string& what) const { throw FormatError(file_, line_, fields_[0] + ": " + what); }
 
+  /** \brief A finite number: poses, timestamps, grid parameters. */
   double number(std::size_t i, const char* name) const {
+    const double v = reading(i, name);
+    if (!std::isfinite(v)) fail("field " + std::to_string(i) + " (" + name + "): expected a finite number, got '" + fields_[i] + "'");
+    return v;
+  }
+
+  /** \brief A number that may be inf or nan: a range reading (no return). */
+  double reading(std::size_t i, const char* name) const {
     const std::string& s = fields_[i];
     char* end = nullptr;
     const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || *end != '\0')
+    if (s.empty() || end != s.c_str() + s.size())  // a NUL inside the field is not its end
       fail("field " + std::to_string(i) + " (" + name + "): expected a number, got '" + s + "'");
     return v;
   }
@@ -61,7 +69,7 @@ class Fields {
     const std::string& s = fields_[i];
     char* end = nullptr;
     const long long v = std::strtoll(s.c_str(), &end, 10);
-    if (s.empty() || *end != '\0' || v < 0)
+    if (s.empty() || end != s.c_str() + s.size() || v < 0)
       fail("field " + std::to_string(i) + " (" + name + "): expected a count >= 0, got '" + s + "'");
     return static_cast<std::size_t>(v);
   }
@@ -85,7 +93,7 @@ void readRanges(const Fields& f, std::size_t first, std::size_t n, const CarmenL
                 float scanner_max, std::vector<float>& ranges) {
   ranges.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const float r = static_cast<float>(f.number(first + k, "range"));
+    const float r = static_cast<float>(f.reading(first + k, "range"));
     bool no_return = !std::isfinite(r) || r <= 0.0f || r < options.min_range || r >= options.max_range || r >= scanner_max;
     for (float code : options.no_return_values) no_return = no_return || std::abs(r - code) <= 5e-4f;
     ranges[k] = no_return ? std::numeric_limits<float>::quiet_NaN() : r;
@@ -191,6 +199,7 @@ bool parseCarmenLine(const std::string& text, CarmenRecord& record, const Carmen
   const std::size_t start = text.find_first_not_of(" \t\r");
   if (start == std::string::npos || text[start] == '#') return false;
   const Fields f(text, file, line);
+  if (f.empty()) return false;  // only whitespace the stream splits on but the test above keeps (\v, \f)
   const std::string& key = f[0];
   if (key == "FLASER") {
     record.type = CarmenMessage::kFlaser;
@@ -243,6 +252,7 @@ struct CarmenLogReader::Impl {
   boost::iostreams::filtering_istream in;
   std::size_t line = 0;
   std::string text;
+  bool read_error = false;  ///< the stream broke: reported once, then the log ends
 };
 
 CarmenLogReader::CarmenLogReader(const std::string& path, const CarmenLogOptions& options) : impl_(new Impl) {
@@ -265,12 +275,16 @@ CarmenLogReader& CarmenLogReader::operator=(CarmenLogReader&&) noexcept = defaul
 
 bool CarmenLogReader::next(CarmenRecord& record) {
   Impl& d = *impl_;
+  if (d.read_error) return false;
   while (std::getline(d.in, d.text)) {
     ++d.line;
     if (parseCarmenLine(d.text, record, d.options, d.path, d.line)) return true;
   }
   // The gzip filter reports a truncated or corrupt stream by setting badbit, not by an exception.
-  if (d.in.bad()) throw FormatError(d.path, d.line + 1, "read error: truncated or corrupt gzip data");
+  if (d.in.bad()) {
+    d.read_error = true;
+    throw FormatError(d.path, d.line + 1, "read error: truncated or corrupt gzip data");
+  }
   return false;
 }
 

@@ -9,7 +9,39 @@
 namespace polarscan {
 namespace io {
 
-std::vector<Relation> readRelations(const std::string& path) {
+namespace {
+
+/** \brief The relation on one line. \throws FormatError naming the line. */
+Relation parseRelation(const std::string& text, const std::string& path, std::size_t line) {
+  std::istringstream fields(text);
+  std::vector<double> v;
+  for (std::string f; fields >> f;) {
+    char* end = nullptr;
+    const double x = std::strtod(f.c_str(), &end);
+    if (end != f.c_str() + f.size() || !std::isfinite(x))  // a NUL inside is not the end
+      throw FormatError(path, line, "relation: field " + std::to_string(v.size() + 1) +
+                                        " (of t1 t2 x y z roll pitch yaw): expected a number, got '" + f + "'");
+    v.push_back(x);
+  }
+  if (v.size() != 8)
+    throw FormatError(path, line, "relation: expected 8 numbers (t1 t2 x y z roll pitch yaw), got " +
+                                      std::to_string(v.size()));
+  Relation r;
+  r.t1 = v[0];
+  r.t2 = v[1];
+  r.x = v[2];
+  r.y = v[3];
+  r.z = v[4];
+  r.roll = v[5];
+  r.pitch = v[6];
+  r.yaw = v[7];
+  r.line = line;
+  return r;
+}
+
+}  // namespace
+
+std::vector<Relation> readRelations(const std::string& path, std::vector<std::string>* skipped) {
   std::ifstream in(path);
   if (!in) throw FormatError(path, 0, "cannot open file");
   std::vector<Relation> relations;
@@ -17,30 +49,12 @@ std::vector<Relation> readRelations(const std::string& path) {
   for (std::size_t line = 1; std::getline(in, text); ++line) {
     const std::size_t start = text.find_first_not_of(" \t\r");
     if (start == std::string::npos || text[start] == '#') continue;
-    std::istringstream fields(text);
-    std::vector<double> v;
-    for (std::string f; fields >> f;) {
-      char* end = nullptr;
-      const double x = std::strtod(f.c_str(), &end);
-      if (*end != '\0' || !std::isfinite(x))
-        throw FormatError(path, line, "relation: field " + std::to_string(v.size() + 1) +
-                                          " (of t1 t2 x y z roll pitch yaw): expected a number, got '" + f + "'");
-      v.push_back(x);
+    try {
+      relations.push_back(parseRelation(text, path, line));
+    } catch (const FormatError& e) {
+      if (!skipped) throw;
+      skipped->push_back(e.what());
     }
-    if (v.size() != 8)
-      throw FormatError(path, line, "relation: expected 8 numbers (t1 t2 x y z roll pitch yaw), got " +
-                                        std::to_string(v.size()));
-    Relation r;
-    r.t1 = v[0];
-    r.t2 = v[1];
-    r.x = v[2];
-    r.y = v[3];
-    r.z = v[4];
-    r.roll = v[5];
-    r.pitch = v[6];
-    r.yaw = v[7];
-    r.line = line;
-    relations.push_back(r);
   }
   if (relations.empty()) throw FormatError(path, 0, "no relation in file (expected lines 't1 t2 x y z roll pitch yaw')");
   return relations;

@@ -66,13 +66,23 @@ bool RosbagScanReader::next(LaserScan& scan) {
   Impl& d = *impl_;
   if (d.it == d.view->end()) return false;
   sensor_msgs::LaserScan::ConstPtr msg;
+  std::string topic;
+  std::string error;
   try {
+    topic = d.it->getTopic();
     msg = d.it->instantiate<sensor_msgs::LaserScan>();
   } catch (const std::exception& e) {
-    throw FormatError(d.path, 0, std::string("cannot read LaserScan message (") + e.what() + ")");
+    error = std::string("cannot read LaserScan message (") + e.what() + ")";
   }
-  if (!msg) throw FormatError(d.path, 0, "message on '" + d.it->getTopic() + "' is not a sensor_msgs/LaserScan");
-  ++d.it;
+  // Past the message before any error is thrown, so a caller that skips bad messages goes on.
+  try {
+    ++d.it;
+  } catch (const std::exception& e) {
+    d.it = d.view->end();
+    if (error.empty()) error = std::string("cannot read the next message (") + e.what() + ")";
+  }
+  if (!error.empty()) throw FormatError(d.path, 0, error);
+  if (!msg) throw FormatError(d.path, 0, "message on '" + topic + "' is not a sensor_msgs/LaserScan");
   scan.angle_min = msg->angle_min;
   scan.angle_increment = msg->angle_increment;
   scan.range_min = msg->range_min;

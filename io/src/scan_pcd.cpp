@@ -1,5 +1,6 @@
 #include <polarscan/io/scan_pcd.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -42,7 +43,7 @@ ScanGeometry parseGeometryLine(const std::string& path, std::size_t line, const 
     } else {
       continue;  // later versions may add keys
     }
-    if (value.empty() || *end != '\0') throw FormatError(path, line, key + " is not a number in " + expected);
+    if (value.empty() || end != value.c_str() + value.size()) throw FormatError(path, line, key + " is not a number in " + expected);
   }
   if (!has_min || !has_inc || !has_beams) throw FormatError(path, line, expected);
   try {
@@ -72,12 +73,39 @@ void requireNumericBody(std::istream& in, const std::string& path, std::size_t f
     for (std::size_t k = 0; k < values.size(); ++k) {
       char* end = nullptr;
       std::strtod(values[k].c_str(), &end);
-      if (*end != '\0')
+      if (end != values[k].c_str() + values[k].size())  // a NUL inside the value is not its end
         throw FormatError(path, line, "value " + std::to_string(k + 1) +
                                           (fields.size() == values.size() ? " (" + fields[k] + ")" : std::string()) +
                                           ": expected a number, got '" + values[k] + "'");
     }
   }
+}
+
+/** \brief PCL's reader allocates and clears the uncompressed size a binary_compressed block states before
+  * checking it (a fuzzed 4-byte field made it clear 250 MB): the block must state exactly POINTS times the
+  * point size of the header, and must fit in the file. `in` is at the first byte after the header. */
+void requireCompressedSizes(std::istream& in, const std::string& path, std::size_t line,
+                            const std::vector<std::string>& sizes, const std::vector<std::string>& counts,
+                            double points) {
+  double point_size = 0.0;
+  for (std::size_t k = 0; k < sizes.size(); ++k)
+    point_size += std::strtod(sizes[k].c_str(), nullptr) *
+                  (counts.size() == sizes.size() ? std::strtod(counts[k].c_str(), nullptr) : 1.0);
+  const std::streampos body = in.tellg();
+  in.seekg(0, std::ios::end);
+  const double file_bytes = static_cast<double>(in.tellg() - body);
+  in.seekg(body);
+  std::uint32_t block[2] = {0, 0};  // compressed, uncompressed size [bytes], little endian as PCL writes them
+  if (!in.read(reinterpret_cast<char*>(block), sizeof block))
+    throw FormatError(path, line, "binary_compressed: the file ends before the sizes of its compressed block");
+  if (static_cast<double>(block[1]) != points * point_size)
+    throw FormatError(path, line, "binary_compressed: the block says " + std::to_string(block[1]) +
+                                      " bytes uncompressed, the header " + std::to_string(points * point_size) +
+                                      " (POINTS x point size): corrupt file");
+  if (static_cast<double>(block[0]) > file_bytes - sizeof block)
+    throw FormatError(path, line, "binary_compressed: the block says " + std::to_string(block[0]) +
+                                      " compressed bytes, the file holds " +
+                                      std::to_string(file_bytes - sizeof block) + " (truncated?)");
 }
 
 }  // namespace
@@ -91,7 +119,8 @@ std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
                                               "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
   std::set<std::string> seen;
   std::optional<ScanGeometry> geometry;
-  std::vector<std::string> fields, counts, data;
+  std::vector<std::string> fields, sizes, counts, data;
+  double points = 0.0;
   std::string text;
   std::size_t line = 1;
   for (; std::getline(in, text); ++line) {
@@ -106,6 +135,16 @@ std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
     seen.insert(key);
     if (key == "FIELDS" || key == "COLUMNS") fields = words(text.substr(start + key.size()));
     if (key == "COUNT") counts = words(text.substr(start + key.size()));
+    if (key == "SIZE") sizes = words(text.substr(start + key.size()));
+    if (key == "WIDTH" || key == "HEIGHT" || key == "POINTS") {
+      // PCL's reader allocates what the header says before reading: a scan has at most kMaxBeamCount points.
+      const std::vector<std::string> value = words(text.substr(start + key.size()));
+      const unsigned long long n = value.empty() ? 0 : std::strtoull(value[0].c_str(), nullptr, 10);
+      if (n > ScanGeometry::kMaxBeamCount)
+        throw FormatError(path, line, key + " " + value[0] + " is more than the " +
+                                          std::to_string(ScanGeometry::kMaxBeamCount) + " beams a scan may have");
+      if (key == "POINTS") points = static_cast<double>(n);
+    }
     if (key == "DATA") {  // end of the header
       data = words(text.substr(start + key.size()));
       break;
@@ -119,14 +158,18 @@ std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
     for (const std::string& c : counts) per_point += std::strtoul(c.c_str(), nullptr, 10);
     requireNumericBody(in, path, line + 1, fields, per_point);
   }
+  if (data.size() == 1 && data[0] == "binary_compressed") requireCompressedSizes(in, path, line + 1, sizes, counts, points);
   return geometry;
 }
 
-void insertScanPCDGeometry(const std::string& path, const ScanGeometry& geometry) {
+void finishScanPCD(const std::string& temporary, const std::string& path, const ScanGeometry& geometry) {
   std::string content;
   {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw FormatError(path, 0, "cannot reopen the PCD file just written");
+    std::ifstream in(temporary, std::ios::binary);
+    if (!in) {
+      std::remove(temporary.c_str());
+      throw FormatError(path, 0, "cannot reopen the PCD file just written");
+    }
     content.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
   char line[160];
@@ -134,9 +177,17 @@ void insertScanPCDGeometry(const std::string& path, const ScanGeometry& geometry
                 geometry.angle_increment, geometry.beam_count);
   const std::size_t first_eol = content.find('\n');
   content.insert(first_eol == std::string::npos ? 0 : first_eol + 1, line);
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << content;
-  if (!out) throw FormatError(path, 0, "cannot write PCD file");
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out << content;
+    out.flush();
+    if (!out) {
+      out.close();
+      std::remove(temporary.c_str());
+      throw FormatError(path, 0, "cannot write PCD file");
+    }
+  }
+  commitTemporaryFile(temporary, path);
 }
 
 }  // namespace detail

@@ -397,6 +397,9 @@ TEST_F(CliTest, ConvertRangesTextRejectsMalformedLines) {
       {"-1.5 0.5 0.1 10\n1 2 3\n1 2\n", ":3: scan 1: expected 3 ranges"},
       {"-1.5 0.5 0.1 10\n1 two 3\n", ":2: field 2"},
       {"-1.5 -0.5 0.1 10\n1 2 3\n", ":1: header: angle_increment"},
+      // Fuzz findings: a NUL inside a number ended it for strtod; 9 beams of 0.8 rad span more than 360 deg.
+      {std::string("-3.14\0\0" "159 0.795398 0 inf\n1 1\n", 30), ":1: field 1: expected a number"},
+      {"-3.14159 0.795398 0 inf\n1 1 1 1 1 1 1 1 1\n", ":2: scan 0: 9 ranges on the header's grid"},
   };
   for (const auto& c : cases) {
     writeFile(dir_ / "bad.txt", c.first);
@@ -474,6 +477,104 @@ TEST_F(CliTest, EvalPerPairErrorsAndSuccessRatesFollowTheTruth) {
   const std::string svg = readFile(dir_ / "errors.svg");
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   for (const char* method : {"psm", "icp"}) EXPECT_NE(svg.find(method), std::string::npos) << method;
+}
+
+// --- bad input never loses a run (issue 8, docs/reliability.md) ---------------------------------------
+
+TEST_F(CliTest, NearZeroReturnIsANoReturnAndTheMatchConverges) {
+  const auto truth = simulate("sim", "--pairs 1 --seed 11 --scenes static --noise 0");
+  ASSERT_EQ(truth.size(), 2u);
+  const std::string id = truth[1][0];
+  const std::string cur = path("sim/" + id + "_cur.pcd");
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  const polarscan::ScanGeometry geometry = polarscan::io::loadScanPCD(cur, cloud);
+  // Dust on the window: two returns 3 mm from the sensor, on the opposite side of their beams.
+  std::size_t dusted = 0;
+  for (std::size_t i = geometry.beam_count / 2; i < geometry.beam_count && dusted < 2; ++i) {
+    if (!std::isfinite(cloud[i].x)) continue;
+    const double b = geometry.bearing(i);
+    cloud[i].x = static_cast<float>(-0.003 * std::cos(b));
+    cloud[i].y = static_cast<float>(-0.003 * std::sin(b));
+    ++dusted;
+  }
+  ASSERT_EQ(dusted, 2u);
+  polarscan::io::saveScanPCD(cur, cloud, geometry);
+  const CliResult r = run("match " + path("sim/" + id + "_ref.pcd") + " " + cur + " --json --method psm");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const auto json = parseJson(r.out);
+  EXPECT_EQ(json.get<std::string>("converged"), "true") << r.out;
+  EXPECT_NEAR(json.get<double>("x"), std::stod(truth[1][2]), 0.02);
+  EXPECT_NEAR(json.get<double>("y"), std::stod(truth[1][3]), 0.02);
+  EXPECT_NEAR(json.get<double>("theta"), std::stod(truth[1][4]), 0.5 * M_PI / 180);
+}
+
+TEST_F(CliTest, EvalSkipsAnUnreadablePairScoresTheOthersAndExitsThree) {
+  const auto truth = simulate("set", "--pairs 200 --seed 8");
+  ASSERT_EQ(truth.size(), 201u);
+  const std::string bad_id = truth[132][0];
+  const std::string bad = path("set/" + bad_id + "_cur.pcd");
+  writeFile(bad, "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 3\nHEIGHT 1\nPOINTS 3\n"
+                 "DATA ascii\n1 2 0\n1 two 0\n");
+  const CliResult r = run("eval --pairs " + path("set") + " --methods psm --json --per-pair " + path("per.tsv"));
+  EXPECT_EQ(r.status, 3) << r.err;
+  const auto json = parseJson(r.out);
+  EXPECT_EQ(json.get<int>("pairs"), 199);
+  EXPECT_EQ(json.get<int>("skipped"), 1);
+  const auto& skipped = json.get_child("skipped_inputs");
+  ASSERT_EQ(skipped.size(), 1u);
+  EXPECT_EQ(skipped.front().second.get<std::string>("item"), bad_id);
+  EXPECT_NE(skipped.front().second.get<std::string>("reason").find(bad), std::string::npos) << r.out;
+  EXPECT_EQ(readTsv(dir_ / "per.tsv").size(), 1u + 199u);  // header, every readable pair scored
+  for (const auto& summary : json.get_child("summaries"))
+    if (summary.second.get<std::string>("family").empty()) EXPECT_EQ(summary.second.get<int>("pairs"), 199);
+
+  const CliResult table = run("eval --pairs " + path("set") + " --methods psm --limit 140");
+  EXPECT_EQ(table.status, 3);
+  EXPECT_NE(table.out.find("1 skipped"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("# skipped " + bad_id + ": " + bad), std::string::npos) << table.out;
+}
+
+TEST_F(CliTest, EvalOnRelationsSkipsBadRelationAndLogLines) {
+  const fs::path data = fs::path(POLARSCAN_DATA_DIR) / "mit-csail";
+  std::string log = readFile(data / "mit-csail_extract.clf");
+  std::string relations = readFile(data / "mit-csail_extract.relations");
+  log.insert(log.find("\nFLASER") + 1, "FLASER 3 1.0 oops\n");
+  relations.insert(0, "1 2 three\n");
+  writeFile(dir_ / "log.clf", log);
+  writeFile(dir_ / "log.relations", relations);
+  const CliResult r = run("eval --log " + path("log.clf") + " --relations " + path("log.relations") +
+                          " --methods psm --json --limit 3");
+  EXPECT_EQ(r.status, 3) << r.err;
+  const auto json = parseJson(r.out);
+  EXPECT_EQ(json.get<int>("pairs"), 3);
+  EXPECT_EQ(json.get<int>("skipped"), 2);
+  std::set<std::string> items;
+  for (const auto& k : json.get_child("skipped_inputs")) items.insert(k.second.get<std::string>("item"));
+  EXPECT_EQ(items, (std::set<std::string>{"scan", "relation"}));
+}
+
+TEST_F(CliTest, ConvertThatFailsLeavesNoPartialOutput) {
+  const std::string good = "FLASER 4 1 1 1 1 0 0 0 0 0 0 1.0 host 1.0\n";
+  writeFile(dir_ / "bad.clf", good + good + "ODOM 0 0 0 0 0 0 1.5 host 1.5\n" + good + "FLASER 4 1 1 x 1\n");
+  const CliResult r = run("convert " + path("bad.clf") + " --out " + path("out"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(path("bad.clf") + ":5:"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out")) << "the directory convert created is gone again";
+  // Into an existing directory: what was there stays, nothing of the failed run does (no hidden files).
+  fs::create_directories(dir_ / "keep");
+  writeFile(dir_ / "keep" / "notes.txt", "mine");
+  EXPECT_EQ(run("convert " + path("bad.clf") + " --out " + path("keep")).status, 2);
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(dir_ / "keep")) left.push_back(e.path().filename().string());
+  EXPECT_EQ(left, std::vector<std::string>{"notes.txt"});
+  // The same log without its bad line converts completely.
+  writeFile(dir_ / "good.clf", good + good + "ODOM 0 0 0 0 0 0 1.5 host 1.5\n" + good);
+  ASSERT_EQ(run("convert " + path("good.clf") + " --out " + path("keep")).status, 0);
+  EXPECT_EQ(filesWithExtension(dir_ / "keep", ".pcd").size(), 3u);
+  EXPECT_EQ(readTsv(dir_ / "keep" / "scans.tsv").size(), 4u);
+  EXPECT_EQ(readTsv(dir_ / "keep" / "odometry.tsv").size(), 2u);
+  for (const auto& e : fs::directory_iterator(dir_ / "keep"))
+    EXPECT_NE(e.path().filename().string()[0], '.') << "temporary file left: " << e.path();
 }
 
 // --- scripts/main-job.sh ----------------------------------------------------------------------------

@@ -89,6 +89,24 @@ TEST(ScanCloud, ReturnsAFewMillimetresFromTheSensorAreNoReturnsNotAModelError) {
   EXPECT_THROW(inferScanGeometry(dropped, no_check), ScanModelError);
 }
 
+TEST(ScanGeometry, MoreBeamsThanTheBoundAreRejectedWithAMessage) {
+  ScanGeometry g = ScanGeometry::centered(ScanGeometry::kMaxBeamCount, M_PI);
+  EXPECT_TRUE(g.isValid());
+  EXPECT_NO_THROW(g.validate());
+  g = ScanGeometry::centered(ScanGeometry::kMaxBeamCount + 1, M_PI);
+  EXPECT_FALSE(g.isValid());
+  try {
+    g.validate();
+    FAIL() << "expected ScanModelError";
+  } catch (const ScanModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("100001 beams is more than the 100000"), std::string::npos) << e.what();
+  }
+  // A cloud whose bearings imply a finer grid than the bound is rejected, not expanded to millions of beams.
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  for (double a : {0.0, 1e-6, 2e-6, 1.0}) cloud.push_back({float(3 * std::cos(a)), float(3 * std::sin(a)), 0.f});
+  EXPECT_THROW(inferScanGeometry(cloud), ScanModelError);
+}
+
 TEST(ScanCloud, RejectsInconsistentClouds) {
   pcl::PointCloud<pcl::PointXYZ> cloud;
   for (double a : {0.0, 0.1, 0.05, 0.2}) cloud.push_back({float(std::cos(a)), float(std::sin(a)), 0.f});

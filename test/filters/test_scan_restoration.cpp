@@ -486,12 +486,38 @@ TEST(ScanRestorationInterface, ParametersOutOfRangeAreReported) {
   const PolarScan scan = simulation::castScan(scene, simulation::Pose2{}, simulation::RangeSensor{});
   ScanRestoration<pcl::PointXYZ> f;
   f.setGradientThreshold(0.0);
-  EXPECT_THROW(restore(f, scan), std::invalid_argument);
+  // As PCL's filters: no exception out of filter(), an empty output and the reason.
+  Cloud out;
+  EXPECT_NO_THROW(out = restore(f, scan));
+  EXPECT_TRUE(out.empty());
+  EXPECT_EQ(out.width * out.height, 0u);
+  EXPECT_NE(f.getFailureMessage().find("gradient threshold"), std::string::npos) << f.getFailureMessage();
   f.setGradientThreshold(30 * kDeg);
   f.setTargetSizeBounds(0.1, 0.05);
-  EXPECT_THROW(restore(f, scan), std::invalid_argument);
+  EXPECT_TRUE(restore(f, scan).empty());
+  EXPECT_NE(f.getFailureMessage().find("c1"), std::string::npos) << f.getFailureMessage();
+  f.setTargetSizeBounds(0.035, 0.062);
+  EXPECT_EQ(restore(f, scan).size(), scan.ranges.size());
+  EXPECT_TRUE(f.getFailureMessage().empty()) << "a successful filter() clears the reason";
   ScanGeometry bad;
   EXPECT_THROW(f.setScanGeometry(bad), ScanModelError);
+}
+
+TEST(ScanRestorationInterface, CloudOffTheScanModelGivesEmptyOutputAndReason) {
+  // Bearings that go back and forth fit no scan grid: PCL_ERROR, an empty output, no exception.
+  Cloud::Ptr cloud(new Cloud);
+  for (int k = 0; k < 40; ++k) {
+    const double b = (k % 2 == 0 ? 1.0 : -1.0) * (0.01 * k);
+    cloud->push_back(pcl::PointXYZ(static_cast<float>(3.0 * std::cos(b)), static_cast<float>(3.0 * std::sin(b)), 0.f));
+  }
+  ScanRestoration<pcl::PointXYZ> f;
+  pcl::Filter<pcl::PointXYZ>& filter = f;
+  filter.setInputCloud(cloud);
+  Cloud out;
+  out.push_back(pcl::PointXYZ(1.f, 2.f, 3.f));  // whatever the output held is replaced
+  EXPECT_NO_THROW(filter.filter(out));
+  EXPECT_TRUE(out.empty());
+  EXPECT_FALSE(f.getFailureMessage().empty());
 }
 
 TEST(ScanRestorationInterface, WorksThroughAPclFilterPointer) {

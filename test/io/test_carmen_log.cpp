@@ -176,6 +176,8 @@ TEST(CarmenLog, ParsesOdomRobotLaserAndGfsLaserReading) {
   EXPECT_FALSE(io::parseCarmenLine("# FLASER 3 1 2 3", r));
   EXPECT_FALSE(io::parseCarmenLine("PARAM robot_use_laser on 1 b21 1", r));
   EXPECT_FALSE(io::parseCarmenLine("   ", r));
+  EXPECT_FALSE(io::parseCarmenLine("\v", r));  // fuzz finding: read the first field of an empty line
+  EXPECT_FALSE(io::parseCarmenLine(" \f\v\t", r));
 }
 
 TEST(CarmenLog, MalformedLinesNameFileLineAndExpectation) {
@@ -193,6 +195,7 @@ TEST(CarmenLog, MalformedLinesNameFileLineAndExpectation) {
   expectMalformed("ODOM 1 2 3", "ODOM: expected 10 fields");
   expectMalformed("ODOM 1 2 3 4 5 6", "ODOM: expected 10 fields");
   expectMalformed("ODOM 1 2 x 0 0 0 1 h 1", "field 3 (pose): expected a number, got 'x'");
+  expectMalformed(std::string("ODOM 1 2 3\0x 0 0 0 1 h 1", 24), "field 3 (pose): expected a number");  // NUL inside
   expectMalformed("ROBOTLASER1 0 0 1 0.1", "ROBOTLASER1: expected laser_type");
   expectMalformed("LASER_READING 3 1 2 3 0 0", "LASER_READING: expected 3 ranges followed by 4 fields");
 }
@@ -213,6 +216,19 @@ TEST(CarmenLog, ReaderReportsTheLineOfAMalformedMessage) {
   } catch (const io::FormatError& e) {
     EXPECT_EQ(std::string(e.what()).rfind(file.path() + ":5: FLASER: expected 180 ranges", 0), 0u) << e.what();
   }
+  // The bad line is consumed: a caller that skips it (polarscan eval) reads on.
+  ASSERT_TRUE(reader.next(r));
+  EXPECT_EQ(r.line, 6u);
+  EXPECT_FALSE(reader.next(r));
+}
+
+TEST(CarmenLog, NonFinitePosesAndTimestampsAreMalformed) {
+  // nan and inf mean "no return" for a range, but a pose or a timestamp that strtod reads as nan would
+  // become a silent NaN guess or truth.
+  expectMalformed("ODOM 1 2 nan 0 0 0 1 h 1", "field 3 (pose): expected a finite number, got 'nan'");
+  std::string line = flaserLine(4);
+  line.replace(line.rfind(' '), std::string::npos, " inf");
+  expectMalformed(line, "(logger_timestamp): expected a finite number, got 'inf'");
 }
 
 TEST(CarmenLog, MissingAndEmptyFiles) {
@@ -278,6 +294,20 @@ TEST(CarmenLog, GzipAndPlainGiveTheSameRecords) {
   const std::string bytes = fileText(gz.path());
   cut.write(bytes.substr(0, bytes.size() / 2));
   EXPECT_THROW(readAll(cut.path()), io::FormatError);
+  // The read error is reported once; the log then ends (a skipping caller does not loop on it).
+  io::CarmenLogReader reader(cut.path());
+  io::CarmenRecord r;
+  std::size_t errors = 0, records = 0;
+  for (bool more = true; more && errors < 3;) {
+    try {
+      more = reader.next(r);
+      records += more;
+    } catch (const io::FormatError&) {
+      ++errors;
+    }
+  }
+  EXPECT_EQ(errors, 1u);
+  EXPECT_LT(records, plain.size());
 }
 
 TEST(CarmenLog, ReadsGmappingKeyframesFromGzip) {

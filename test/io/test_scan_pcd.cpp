@@ -210,6 +210,63 @@ TEST(ScanPCD, BadFilesGiveErrorsNamingFileAndProblem) {
   expectError(too_many.path(), "181 points for 100 beams");
 }
 
+TEST(ScanPCD, CompressedBlockSizesMustMatchTheHeader) {
+  // Fuzz finding: PCL allocates and clears the uncompressed size the block states (250 MB from 4 bytes).
+  const PolarScan scan = roomScan();
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  fromPolarScan(scan, cloud);
+  TempFile good(".pcd"), corrupt(".pcd"), cut(".pcd");
+  ASSERT_EQ(pcl::io::savePCDFileBinaryCompressed(good.path(), cloud), 0);
+  pcl::PointCloud<pcl::PointXYZ> back;
+  EXPECT_EQ(io::loadScanPCD(good.path(), back).beam_count, scan.geometry.beam_count);
+  std::string bytes = readAll(good.path());
+  const std::size_t block = bytes.find("DATA binary_compressed\n") + 23;
+  std::string patched = bytes;
+  const std::uint32_t huge = 0x0f0000c0u;
+  patched.replace(block + 4, 4, reinterpret_cast<const char*>(&huge), 4);
+  corrupt.write(patched);
+  try {
+    io::loadScanPCD(corrupt.path(), back);
+    FAIL() << "expected FormatError";
+  } catch (const io::FormatError& e) {
+    EXPECT_EQ(e.file(), corrupt.path());
+    EXPECT_NE(std::string(e.what()).find("251658432 bytes uncompressed"), std::string::npos) << e.what();
+  }
+  cut.write(bytes.substr(0, bytes.size() - 40));
+  try {
+    io::loadScanPCD(cut.path(), back);
+    FAIL() << "expected FormatError";
+  } catch (const io::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ScanPCD, HugeScansAreRejectedBeforePclAllocatesThem) {
+  // A header claiming two billion points would make PCL's reader allocate 24 GB before reading a byte.
+  TempFile huge(".pcd");
+  huge.write("# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2000000000\n"
+             "HEIGHT 1\nPOINTS 2000000000\nDATA binary\n");
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  try {
+    io::loadScanPCD(huge.path(), cloud);
+    FAIL() << "expected FormatError";
+  } catch (const io::FormatError& e) {
+    EXPECT_EQ(e.line(), 7u);
+    EXPECT_NE(std::string(e.what()).find("WIDTH 2000000000 is more than the 100000 beams"), std::string::npos)
+        << e.what();
+  }
+  // The largest allowed scan reads back.
+  ScanGeometry g = ScanGeometry::centered(ScanGeometry::kMaxBeamCount, 2.0 * M_PI - 1e-3);
+  PolarScan scan;
+  scan.geometry = g;
+  scan.ranges.assign(g.beam_count, 5.0f);
+  fromPolarScan(scan, cloud);
+  io::saveScanPCD(huge.path(), cloud, g, true);
+  pcl::PointCloud<pcl::PointXYZ> back;
+  EXPECT_EQ(io::loadScanPCD(huge.path(), back).beam_count, ScanGeometry::kMaxBeamCount);
+  EXPECT_EQ(back.size(), ScanGeometry::kMaxBeamCount);
+}
+
 TEST(ScanPCD, SaveRejectsInvalidGeometryAndOffGridPoints) {
   const PolarScan scan = roomScan();
   pcl::PointCloud<pcl::PointXYZ> cloud;

@@ -260,6 +260,28 @@ TEST(PsmFailures, InvalidCloudIsReportedNotThrown) {
   EXPECT_TRUE(psm.getFinalTransformation().allFinite());
 }
 
+TEST(PsmFailures, EmptyCloudGivesAReasonAndNoStaleResult) {
+  // Fuzz finding: PCL's setInputSource keeps the previous cloud on an empty one and align() then
+  // matched that; with no cloud at all align() returned with hasConverged() stale and no reason.
+  const simulation::RangeSensor sensor;
+  Psm fresh;
+  fresh.setInputTarget(Cloud::Ptr(new Cloud));
+  Cloud out;
+  EXPECT_NO_THROW(fresh.align(out));
+  EXPECT_FALSE(fresh.hasConverged());
+  EXPECT_NE(fresh.getFailureMessage().find("target cloud is empty"), std::string::npos) << fresh.getFailureMessage();
+  Psm psm;
+  psm.setInputTarget(scanCloud(room(), {0, 0, 0}, sensor));
+  psm.setInputSource(scanCloud(room(), {0.1, 0, 0}, sensor));
+  psm.align(out);
+  ASSERT_TRUE(psm.hasConverged()) << psm.getFailureMessage();
+  psm.setInputSource(Cloud::Ptr(new Cloud));
+  psm.align(out);
+  EXPECT_FALSE(psm.hasConverged()) << "the previous source must not be matched again";
+  EXPECT_EQ(psm.getFailureReason(), PsmFailure::kInvalidInput);
+  EXPECT_NE(psm.getFailureMessage().find("source cloud is empty"), std::string::npos) << psm.getFailureMessage();
+}
+
 TEST(PsmFailures, InvalidParameterAndGuess) {
   const simulation::RangeSensor sensor;
   Psm psm;

@@ -22,8 +22,14 @@ struct ScanGeometry {
   double angle_min = 0.0;
   /** \brief Angle between consecutive beams [rad]; > 0 (beams are counter-clockwise). */
   double angle_increment = 0.0;
-  /** \brief Number of beams on the grid; >= 2. */
+  /** \brief Number of beams on the grid; 2 to kMaxBeamCount. */
   std::size_t beam_count = 0;
+
+  /** \brief The most beams a scan may have: 100000, four times the finest planar scanners (25200 beams of
+    * 0.014 deg over 360 deg). Larger grids are rejected with a message (validate()) instead of taking
+    * minutes per match: PSM's orientation search grows with beams times the window in beams (see
+    * docs/reliability.md for the measured time and memory at this bound). */
+  static constexpr std::size_t kMaxBeamCount = 100000;
 
   /** \brief Bearing of beam i [rad]. */
   double bearing(std::size_t i) const { return angle_min + static_cast<double>(i) * angle_increment; }
@@ -33,7 +39,7 @@ struct ScanGeometry {
   double fieldOfView() const { return angleMax() - angle_min; }
   /** \brief Nearest beam index of a bearing, or -1 when it lies more than half a beam outside the grid. */
   long beamIndex(double bearing) const;
-  /** \brief True when the grid is usable: finite values, increment > 0, at least 2 beams. */
+  /** \brief True when the grid is usable: finite values, increment > 0, 2 to kMaxBeamCount beams. */
   bool isValid() const;
   /** \brief Throws ScanModelError naming the first invalid field. */
   void validate() const;

@@ -98,6 +98,8 @@ struct MatcherConfig {
   *
   * Conventions as pcl::Registration's: source = current scan, target = reference scan; the result is the
   * pose of the current sensor in the reference frame. ICP and NDT see the NaN-free clouds.
+  *
+  * Thread safety: one runner per thread (match() uses the runner's matcher and filter); scans may be shared.
   */
 class MethodRunner {
  public:

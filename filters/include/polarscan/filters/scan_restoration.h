@@ -1,5 +1,7 @@
 #pragma once
 
+#include <string>
+
 #include <pcl/filters/filter.h>
 
 #include <polarscan/filters/scan_restorer.h>
@@ -16,8 +18,12 @@ namespace polarscan {
   * x and y are copied from the beam's input point. Indices (setIndices) are ignored: the restoration needs
   * the whole scan. Scans with fewer than 3 returns are passed through unchanged.
   *
-  * \throws ScanModelError (from filter()) when the cloud does not fit the scan model or the set geometry;
-  *         std::invalid_argument when a parameter is out of range.
+  * Errors follow PCL's filters: filter() never throws. A cloud that does not fit the scan model or the set
+  * geometry, or a parameter out of range, gives PCL_ERROR("[pcl::ScanRestoration::applyFilter] <reason>"),
+  * an empty output (width = height = 0) and getFailureMessage() = the reason (docs/reliability.md).
+  * setScanGeometry() throws ScanModelError at once on an invalid grid (a programming error).
+  *
+  * Thread safety: one filter per thread. Different filters may read the same input cloud concurrently.
   */
 template <typename PointT>
 class ScanRestoration : public pcl::Filter<PointT> {
@@ -92,6 +98,9 @@ class ScanRestoration : public pcl::Filter<PointT> {
   void setParameters(const RestorationParameters& p) { restorer_.setParameters(p); }
   const RestorationParameters& getParameters() const { return restorer_.getParameters(); }
 
+  /** \brief Why the last filter() gave an empty output; empty when it succeeded. */
+  const std::string& getFailureMessage() const { return failure_; }
+
   /** \brief Segments, curvature function, targets and runs of the last filter() call. */
   const RestorationDiagnostics& getDiagnostics() const { return restorer_.getDiagnostics(); }
 
@@ -99,6 +108,8 @@ class ScanRestoration : public pcl::Filter<PointT> {
   void applyFilter(PointCloud& output) override;
 
  private:
+  /** \brief The restoration itself; throws on bad input (applyFilter reports it the PCL way). */
+  void restore(PointCloud& output);
   RestorationParameters& parameters() { return restorer_.parameters(); }
   const RestorationParameters& parameters() const { return restorer_.getParameters(); }
 
@@ -106,6 +117,7 @@ class ScanRestoration : public pcl::Filter<PointT> {
   ScanGeometry geometry_;
   bool has_geometry_ = false;
   PolarScan scan_;
+  std::string failure_;
 };
 
 }  // namespace polarscan

@@ -89,7 +89,9 @@ class CarmenLogReader {
 
   /** \brief Reads the next FLASER, ROBOTLASER1, ODOM or LASER_READING message into `record`.
     * \return false at the end of the file.
-    * \throws FormatError "file:line: MESSAGE: expected ..., got ..." on a malformed message. */
+    * \throws FormatError "file:line: MESSAGE: expected ..., got ..." on a malformed message; the line is
+    *         consumed, so the next call goes on with the following line (a caller may skip bad lines).
+    *         A read error (truncated or corrupt gzip data) is thrown once; later calls return false. */
   bool next(CarmenRecord& record);
 
   /** \brief The file as given. */

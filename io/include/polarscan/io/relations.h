@@ -25,8 +25,9 @@ struct Relation {
 
 /** \brief Reads a relation file: one `t1 t2 x y z roll pitch yaw` per line; blank and '#' lines skipped.
   * \throws FormatError "file:line: relation: expected 8 numbers, got ..." on a malformed line, or when the
-  *         file cannot be opened or holds no relation. */
-std::vector<Relation> readRelations(const std::string& path);
+  *         file cannot be opened or holds no relation. With `skipped` given, a malformed line is not
+  *         thrown but its message ("file:line: relation: ...") appended to `skipped`, and reading goes on. */
+std::vector<Relation> readRelations(const std::string& path, std::vector<std::string>* skipped = nullptr);
 
 /** \brief Index of the timestamp nearest to t in an ascending sequence, or -1 when none lies within
   * `tolerance` [s] (default 1 ms, range >= 0). */

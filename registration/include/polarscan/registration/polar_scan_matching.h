@@ -42,6 +42,13 @@ namespace polarscan {
   * setTargetScanGeometry() or a preprocessing parameter changes. The base class's target search tree is a
   * FiniteTargetSearch that is never built by align(); pcl::Registration::getFitnessScore() (not virtual:
   * the mean squared nearest-neighbour distance, as for ICP) builds it on first use and skips NaN points.
+  *
+  * Errors follow PCL's registrations: align() never throws; a failure is hasConverged() == false with
+  * getFailureReason() / getFailureMessage() (docs/reliability.md).
+  *
+  * Thread safety: as PCL's registrations, one matcher per thread (align() mutates the matcher). Matchers in
+  * different threads may share input clouds, the target included: they are only read
+  * (test/robust/test_concurrent_matching.cpp, run under ThreadSanitizer).
   */
 template <typename PointSource, typename PointTarget>
 class PolarScanMatching : public pcl::Registration<PointSource, PointTarget, float> {
@@ -57,8 +64,12 @@ class PolarScanMatching : public pcl::Registration<PointSource, PointTarget, flo
   PolarScanMatching();
   ~PolarScanMatching() override = default;
 
-  /** \brief Sets the reference scan; its preprocessing is redone on the next align(). */
+  /** \brief Sets the reference scan; its preprocessing is redone on the next align(). An empty or null
+    * cloud unsets it (PCL would keep the previous one): align() then does nothing (PCL_ERROR) and
+    * hasConverged() is false with the reason in getFailureMessage(). */
   void setInputTarget(const PointCloudTargetConstPtr& cloud) override;
+  /** \brief Sets the current scan; an empty or null one is reported as for setInputTarget(). */
+  void setInputSource(const typename Base::PointCloudSourceConstPtr& cloud) override;
 
   /** \name Scan geometry (beam_count 0 = infer from the cloud, the default) */
   ///@{
@@ -199,6 +210,8 @@ class PolarScanMatching : public pcl::Registration<PointSource, PointTarget, flo
   void prepareScans();
   /** \brief Writes the result into the pcl::Registration state and transforms `output`. */
   void publish(PointCloudSource& output);
+  /** \brief A failed state for an input PCL rejects before computeTransformation() could report it. */
+  void rejectInput(const std::string& what);
 
   PsmConfig config_;
   std::optional<SensorModel> sensor_preset_;

@@ -57,6 +57,9 @@ struct RobustMatchingConfig {
   * Failures never throw out of align(): hasConverged() is false and getFailureMessage() says why (a cloud
   * off the scan model, the matcher's own failure). When a rematch fails after a converged first match,
   * the converged estimate stands and hasConverged() stays true.
+  *
+  * Thread safety: one RobustScanMatching per thread, each with its own inner matcher (setMatcher); input
+  * clouds, the target included, may be shared between threads (test/robust/test_concurrent_matching.cpp).
   */
 template <typename PointSource, typename PointTarget>
 class RobustScanMatching : public pcl::Registration<PointSource, PointTarget, float> {
@@ -73,6 +76,11 @@ class RobustScanMatching : public pcl::Registration<PointSource, PointTarget, fl
   /** \brief With a PolarScanMatching of default parameters inside. */
   RobustScanMatching();
   ~RobustScanMatching() override = default;
+
+  /** \brief The scans; an empty or null cloud unsets the scan (PCL would keep the previous one): align()
+    * then does nothing (PCL_ERROR) and hasConverged() is false with the reason in getFailureMessage(). */
+  void setInputTarget(const typename Base::PointCloudTargetConstPtr& cloud) override;
+  void setInputSource(const typename Base::PointCloudSourceConstPtr& cloud) override;
 
   /** \brief The matcher run on the raw and on the cleaned scans; default PolarScanMatching. */
   void setMatcher(const MatcherPtr& matcher);

@@ -1,7 +1,10 @@
 #pragma once
 
 #include <cmath>
+#include <exception>
 #include <limits>
+
+#include <pcl/console/print.h>
 
 #include <polarscan/common/scan_cloud.h>
 #include <polarscan/filters/scan_restoration.h>
@@ -10,6 +13,20 @@ namespace polarscan {
 
 template <typename PointT>
 void ScanRestoration<PointT>::applyFilter(PointCloud& output) {
+  failure_.clear();
+  try {
+    restore(output);
+  } catch (const std::exception& e) {  // ScanModelError from the cloud, std::invalid_argument from a parameter
+    failure_ = e.what();
+    PCL_ERROR("[pcl::%s::applyFilter] %s\n", filter_name_.c_str(), failure_.c_str());
+    output.clear();
+    output.width = output.height = 0;
+    output.header = input_->header;
+  }
+}
+
+template <typename PointT>
+void ScanRestoration<PointT>::restore(PointCloud& output) {
   const PointCloud& in = *input_;
   ScanCloudOptions options;
   ScanGeometry geometry = geometry_;

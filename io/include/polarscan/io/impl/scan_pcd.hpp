@@ -1,12 +1,14 @@
 #pragma once
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 
 #include <pcl/io/pcd_io.h>
 
 #include <polarscan/common/scan_cloud.h>
+#include <polarscan/io/atomic_file.h>
 #include <polarscan/io/scan_pcd.h>
 
 namespace polarscan {
@@ -17,8 +19,10 @@ namespace detail {
   * \throws FormatError when the file cannot be read, is empty, or the line is malformed. */
 std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path);
 
-/** \brief Inserts the `# polarscan` line after the first header line of a PCD file written by PCL. */
-void insertScanPCDGeometry(const std::string& path, const ScanGeometry& geometry);
+/** \brief Inserts the `# polarscan` line after the first header line of the PCD file PCL wrote to
+  * `temporary`, then renames it to `path` (atomic: see atomic_file.h). The temporary file is removed on
+  * failure. \throws FormatError naming `path`. */
+void finishScanPCD(const std::string& temporary, const std::string& path, const ScanGeometry& geometry);
 
 /** \brief Puts each point of a cloud on its beam of `geometry`, NaN placeholders elsewhere.
   * \throws ScanModelError when a point is off the grid or two share a beam. */
@@ -59,16 +63,22 @@ void saveScanPCD(const std::string& path, const pcl::PointCloud<PointT>& cloud, 
   } else {
     detail::placeOnBeams(cloud, geometry, per_beam);
   }
+  // Written to a temporary file and renamed into place: a failed write leaves no partial PCD at `path`.
+  const std::string temporary = temporaryPathFor(path);
   pcl::PCDWriter writer;
   int rc = -1;
+  std::string reason;
   try {
     // 9 significant digits make every float read back bit-identically.
-    rc = binary ? writer.writeBinary(path, per_beam) : writer.writeASCII(path, per_beam, 9);
+    rc = binary ? writer.writeBinary(temporary, per_beam) : writer.writeASCII(temporary, per_beam, 9);
   } catch (const pcl::IOException& e) {
-    throw FormatError(path, 0, std::string("cannot write PCD file (") + e.detailedMessage() + ")");
+    reason = std::string(" (") + e.detailedMessage() + ")";
   }
-  if (rc != 0) throw FormatError(path, 0, "cannot write PCD file");
-  detail::insertScanPCDGeometry(path, geometry);
+  if (rc != 0) {
+    std::remove(temporary.c_str());
+    throw FormatError(path, 0, "cannot write PCD file" + reason);
+  }
+  detail::finishScanPCD(temporary, path, geometry);
 }
 
 template <typename PointT>

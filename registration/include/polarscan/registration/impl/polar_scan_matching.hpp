@@ -16,12 +16,38 @@ PolarScanMatching<PointSource, PointTarget>::PolarScanMatching() {
   reg_name_ = "PolarScanMatching";
   max_iterations_ = config_.matching.max_iterations;
   tree_.reset(new FiniteTargetSearch<PointTarget>());
+  result_.message = "align() has not run";
 }
 
 template <typename PointSource, typename PointTarget>
 void PolarScanMatching<PointSource, PointTarget>::setInputTarget(const PointCloudTargetConstPtr& cloud) {
-  Base::setInputTarget(cloud);
   target_changed_ = true;
+  if (!cloud || cloud->empty()) {  // PCL would keep the previous target and align() on it
+    target_.reset();
+    rejectInput("target");
+    return;
+  }
+  Base::setInputTarget(cloud);
+}
+
+template <typename PointSource, typename PointTarget>
+void PolarScanMatching<PointSource, PointTarget>::setInputSource(
+    const typename Base::PointCloudSourceConstPtr& cloud) {
+  if (!cloud || cloud->empty()) {  // PCL would keep the previous source and align() on it
+    input_.reset();
+    rejectInput("source");
+    return;
+  }
+  Base::setInputSource(cloud);
+}
+
+template <typename PointSource, typename PointTarget>
+void PolarScanMatching<PointSource, PointTarget>::rejectInput(const std::string& what) {
+  // align() then returns at once (no input), without touching the convergence state: set it here.
+  result_ = PsmResult();
+  result_.failure = PsmFailure::kInvalidInput;
+  result_.message = "the " + what + " cloud is empty or missing (align() does nothing until a scan is set)";
+  converged_ = false;
 }
 
 template <typename PointSource, typename PointTarget>

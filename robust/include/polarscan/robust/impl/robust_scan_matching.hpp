@@ -28,6 +28,29 @@ RobustScanMatching<PointSource, PointTarget>::RobustScanMatching()
   reg_name_ = "RobustScanMatching";
   tree_.reset(new FiniteTargetSearch<PointTarget>());  // align() never needs the base class's kd-tree
   setMatcher(MatcherPtr(new PolarScanMatching<PointSource, PointTarget>));
+  failure_ = "align() has not run";
+}
+
+template <typename PointSource, typename PointTarget>
+void RobustScanMatching<PointSource, PointTarget>::setInputTarget(const typename Base::PointCloudTargetConstPtr& cloud) {
+  if (!cloud || cloud->empty()) {  // PCL would keep the previous target; align() then does nothing
+    target_.reset();
+    converged_ = false;
+    failure_ = "the target cloud is empty or missing (align() does nothing until a scan is set)";
+    return;
+  }
+  Base::setInputTarget(cloud);
+}
+
+template <typename PointSource, typename PointTarget>
+void RobustScanMatching<PointSource, PointTarget>::setInputSource(const typename Base::PointCloudSourceConstPtr& cloud) {
+  if (!cloud || cloud->empty()) {
+    input_.reset();
+    converged_ = false;
+    failure_ = "the source cloud is empty or missing (align() does nothing until a scan is set)";
+    return;
+  }
+  Base::setInputSource(cloud);
 }
 
 template <typename PointSource, typename PointTarget>
