@@ -23,6 +23,7 @@ find_package(Boost REQUIRED COMPONENTS program_options iostreams)
 
 include(GNUInstallDirs)
 include(cmake/PolarscanTargets.cmake)
+include(cmake/PolarscanSanitizers.cmake)
 
 add_subdirectory(common)
 add_subdirectory(simulation)
@@ -39,6 +40,9 @@ if(POLARSCAN_BUILD_TESTS)
 endif()
 if(POLARSCAN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(POLARSCAN_BUILD_FUZZERS)
+  add_subdirectory(test/fuzz)
 endif()
 
 include(cmake/PolarscanPackage.cmake)

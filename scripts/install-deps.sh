@@ -7,6 +7,7 @@ packages=(
   libboost-program-options-dev libboost-iostreams-dev zlib1g-dev
   librosbag-storage-dev libsensor-msgs-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang-14 libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do
