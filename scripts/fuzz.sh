@@ -8,6 +8,7 @@
 #   FUZZ_RUNS=1000000 scripts/fuzz.sh 0    a fixed number of executions per harness instead of a time
 #                                          (with SECONDS > 0 too: whichever comes first)
 #   FUZZ_ONLY="scan_pcd relations" ...     only these harnesses
+#   FUZZ_MAX_LEN=1024 ...                  longest input libFuzzer makes (default: the largest seed)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-30}"
@@ -31,6 +32,7 @@ for exe in "$dir"/fuzz_*; do
   log="$work/logs/$harness.log"
   limit=(-max_total_time="$seconds")
   [ "$runs" -ge 0 ] && limit=(-runs="$runs") && [ "$seconds" -gt 0 ] && limit+=(-max_total_time="$seconds")
+  [ -n "${FUZZ_MAX_LEN:-}" ] && limit+=(-max_len="$FUZZ_MAX_LEN")
   start=$(date +%s)
   set +e
   "$exe" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
