@@ -4,6 +4,7 @@
 # RELATION_EVERY scans (default 1000), then runs `polarscan convert` (every scan to a binary PCD) and
 # `polarscan eval --log --relations --methods psm` on it and prints the peak RSS of each (GNU time).
 # Everything goes to WORK (default a fresh directory under /tmp), removed at the end unless KEEP=1.
+# STEPS="convert eval" (default) runs both; STEPS=eval skips writing SCANS files.
 #   scripts/stream-bounds.sh [SCANS] [BUILD]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -44,8 +45,13 @@ measure() {  # measure LABEL COMMAND...: runs it, prints wall time and peak RSS
   read -r seconds rss_kb < "$work/time.txt"
   printf '%-8s %8.1f s  peak RSS %6.1f MB\n' "$label" "$seconds" "$(awk -v k="$rss_kb" 'BEGIN { print k / 1024 }')"
 }
-measure convert "$cli" convert "$work/log.clf.gz" --binary --out "$work/scans"
-echo "         $(find "$work/scans" -name '*.pcd' | wc -l) scan files"
-rm -rf "$work/scans"
-measure eval "$cli" eval --log "$work/log.clf.gz" --relations "$work/log.relations" --methods psm
-grep -m1 "^# relations" "$work/eval.out" || true
+steps="${STEPS:-convert eval}"
+if [[ " $steps " == *" convert "* ]]; then
+  measure convert "$cli" convert "$work/log.clf.gz" --binary --out "$work/scans"
+  echo "         $(find "$work/scans" -name '*.pcd' | wc -l) scan files"
+  rm -rf "$work/scans"
+fi
+if [[ " $steps " == *" eval "* ]]; then
+  measure eval "$cli" eval --log "$work/log.clf.gz" --relations "$work/log.relations" --methods psm
+  grep -m1 "^# relations" "$work/eval.out" || true
+fi

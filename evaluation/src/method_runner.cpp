@@ -4,8 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <limits>
 
-#include <pcl/filters/filter.h>
 #include <pcl/registration/icp.h>
 #include <pcl/registration/ndt_2d.h>
 #include <pcl/registration/transformation_estimation_2D.h>
@@ -119,14 +119,25 @@ struct MethodRunner::Impl {
     out = in;
   }
 
-  /** The cloud the matcher sees: PSM takes the beam layout with NaN, ICP and NDT the finite points. */
+  /** The cloud the matcher sees: PSM takes the beam layout with NaN, ICP and NDT the finite points.
+    * Returns beyond kMaxMatchRange are no returns for every matcher: PCL's kd-tree squares coordinates in
+    * float, so a point 1e20 m away became inf there, then NaN in ICP's estimate, then an assert (a fuzz
+    * finding). */
   ScanCloud::Ptr matcherInput(const ScanCloud& scan) const {
+    constexpr double kMaxMatchRange = 1e4;  // [m]: no 2D laser scanner measures 10 km
+    const auto usable = [](const Point& p) {
+      return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::hypot(p.x, p.y) <= kMaxMatchRange;
+    };
     auto cloud = std::make_shared<ScanCloud>();
     if (method.matcher == MatcherKind::kPsm || method.targets == TargetSource::kMoved) {  // the beam layout
       *cloud = scan;
+      const float nan = std::numeric_limits<float>::quiet_NaN();
+      for (Point& p : cloud->points)
+        if (!usable(p)) p.x = p.y = p.z = nan;
     } else {
-      pcl::Indices kept;
-      pcl::removeNaNFromPointCloud(scan, *cloud, kept);
+      cloud->header = scan.header;
+      for (const Point& p : scan.points)
+        if (usable(p)) cloud->push_back(p);
     }
     return cloud;
   }

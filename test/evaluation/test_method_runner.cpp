@@ -95,6 +95,24 @@ TEST(MethodRunner, EmptyScanFailsWithReasonAndFinitePose) {
   }
 }
 
+TEST(MethodRunner, ReturnsKilometresAwayDoNotBreakAnyMatcher) {
+  // Fuzz finding: a finite point 1e30 m away overflowed PCL's float kd-tree distances; ICP's estimate went
+  // NaN and Debian's PCL aborted on its assert. Such returns are no returns now, for every matcher.
+  const ScanCloud reference = cast(room(), Pose2{});
+  ScanCloud current = cast(room(), Pose2{0.1, 0.05, 0.02});
+  for (std::size_t i : {10u, 90u, 150u}) current[i] = pcl::PointXYZ(1e30f, -1e30f, 0.0f);
+  for (const char* method : {"psm", "icp", "icp2d", "ndt2d", "icp+moved"}) {
+    MethodRunner runner(parseMethod(method));
+    const MatchOutcome out = runner.match(reference, current, Eigen::Vector3d::Zero());
+    EXPECT_TRUE(out.pose.allFinite()) << method;
+    EXPECT_EQ(out.converged, out.reason.empty()) << method << ": " << out.reason;
+    if (std::string(method) != "ndt2d") {  // NDT 2D's coarse default grid is not this test's subject
+      EXPECT_TRUE(out.converged) << method << ": " << out.reason;
+      EXPECT_NEAR(out.pose.x(), 0.1, 0.03) << method;
+    }
+  }
+}
+
 TEST(MethodRunner, NonFiniteGuessFailsWithoutNaNPose) {
   const ScanCloud good = cast(room(), Pose2{});
   MethodRunner runner(parseMethod("icp"));
