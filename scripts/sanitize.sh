@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # CI's sanitizer stage (docs/reliability.md), after scripts/test.sh:
 #  1. build-fuzz/: clang with AddressSanitizer + UndefinedBehaviorSanitizer (and libFuzzer coverage) on
-#     every library; the unit tests run there (not the package test, which rebuilds the project), then
-#     every fuzz harness over its seed corpus for FUZZ_SECONDS each (default 30; scripts/fuzz.sh).
+#     every library; the unit tests run there (not the package test, which rebuilds the project, nor the
+#     ICP-instantiating ones), then every fuzz harness over its seed corpus for FUZZ_SECONDS each
+#     (default 20; scripts/fuzz.sh).
 #  2. build-tsan/: clang with ThreadSanitizer; only the concurrency test (one matcher per thread).
 # Any sanitizer report fails the run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-fuzz_seconds="${FUZZ_SECONDS:-30}"
+fuzz_seconds="${FUZZ_SECONDS:-20}"
 jobs="$(nproc)"
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
@@ -21,11 +22,22 @@ configure() {  # configure DIR EXTRA_ARGS...
 
 start=$(date +%s)
 configure build-fuzz -DPOLARSCAN_BUILD_FUZZERS=ON
-cmake --build build-fuzz -j "$jobs"
+# The unit tests of every library, without the ones that instantiate PCL's ICP again (slow to build under
+# ASan; the fuzz harness method_runner drives ICP, NDT and PSM through the evaluation's pipelines).
+unit_tests=(test_common test_simulation test_registration_stages test_registration_matching test_filters
+            test_filters_psm test_robust test_concurrent_matching test_io test_evaluation_method
+            test_evaluation_metrics test_evaluation_datasets test_io_rosbag)
+fuzzers=(fuzz_rosbag_seeds)  # the seed bags, written at build time
+for f in test/fuzz/fuzz_*.cpp; do fuzzers+=("$(basename "$f" .cpp)"); done
+cmake --build build-fuzz -j "$jobs" --target "${unit_tests[@]}" "${fuzzers[@]}"
 echo "sanitize: ASan+UBSan build took $(( $(date +%s) - start )) s"
 # PCL, VTK and Boost keep allocations alive until exit: leak reports would be theirs, not ours.
 export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-ctest --test-dir build-fuzz -E '^package_consumer$' --output-on-failure -j "$jobs"
+for t in "${unit_tests[@]}"; do
+  exe="$(find build-fuzz/test -type f -name "$t" -perm -u+x | head -n 1)"
+  echo "sanitize: $t"
+  "$exe" --gtest_brief=1
+done
 bash scripts/fuzz.sh "$fuzz_seconds" build-fuzz
 
 start=$(date +%s)

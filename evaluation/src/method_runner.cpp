@@ -24,6 +24,9 @@ using Point = pcl::PointXYZ;
 using Registration = pcl::Registration<Point, Point>;
 using Clock = std::chrono::steady_clock;
 
+/** Farthest return and guess a match uses [m]: no 2D laser scanner measures 10 km. */
+constexpr double kMaxMatchRange = 1e4;
+
 double microsecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
 }
@@ -124,7 +127,6 @@ struct MethodRunner::Impl {
     * float, so a point 1e20 m away became inf there, then NaN in ICP's estimate, then an assert (a fuzz
     * finding). */
   ScanCloud::Ptr matcherInput(const ScanCloud& scan) const {
-    constexpr double kMaxMatchRange = 1e4;  // [m]: no 2D laser scanner measures 10 km
     const auto usable = [](const Point& p) {
       return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::hypot(p.x, p.y) <= kMaxMatchRange;
     };
@@ -163,9 +165,10 @@ MatchOutcome MethodRunner::match(const ScanCloud& reference, const ScanCloud& cu
                                  const Eigen::Vector3d& guess) {
   MatchOutcome outcome;
   outcome.pose = guess;
-  if (!guess.allFinite()) {
-    outcome.reason = "the guess is not finite";
-    outcome.pose.setZero();
+  if (!guess.allFinite() || guess.head<2>().norm() > kMaxMatchRange) {
+    // Farther than any return: PCL's NDT 2D cast such a pose's grid cell to int (UB, a fuzz finding).
+    outcome.reason = guess.allFinite() ? "the guess lies farther than 10 km" : "the guess is not finite";
+    if (!guess.allFinite()) outcome.pose.setZero();
     return outcome;
   }
   try {

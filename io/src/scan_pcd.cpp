@@ -134,7 +134,13 @@ std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
                                     "HEIGHT VIEWPOINT POINTS DATA), got '" + text.substr(0, 60) + "'");
     seen.insert(key);
     if (key == "FIELDS" || key == "COLUMNS") fields = words(text.substr(start + key.size()));
-    if (key == "COUNT") counts = words(text.substr(start + key.size()));
+    if (key == "COUNT") {
+      counts = words(text.substr(start + key.size()));
+      // A field of COUNT 0 made PCL's conversion read past the end of its buffer (a fuzz finding).
+      for (const std::string& c : counts)
+        if (std::strtol(c.c_str(), nullptr, 10) < 1)
+          throw FormatError(path, line, "COUNT " + c + ": every field needs a count >= 1");
+    }
     if (key == "SIZE") sizes = words(text.substr(start + key.size()));
     if (key == "WIDTH" || key == "HEIGHT" || key == "POINTS") {
       // PCL's reader allocates what the header says before reading: a scan has at most kMaxBeamCount points.
@@ -153,12 +159,16 @@ std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
   for (const char* required : {"FIELDS", "SIZE", "TYPE", "WIDTH", "POINTS", "DATA"})
     if (!seen.count(required))
       throw FormatError(path, 0, std::string("not a PCD file: its header has no ") + required + " line");
-  if (data.size() == 1 && data[0] == "ascii") {
+  // As PCL's reader decides: binary_compressed or binary by the prefix of the word after DATA, else ascii
+  // (a fuzzed "binary_compressed<garbage>" went past this check as not compressed, and PCL allocated).
+  const std::string format = data.empty() ? std::string() : data[0];
+  const bool compressed = format.rfind("binary_compressed", 0) == 0;
+  if (!compressed && format.rfind("binary", 0) != 0) {
     std::size_t per_point = counts.empty() ? fields.size() : 0;  // values per point: the sum of COUNT
     for (const std::string& c : counts) per_point += std::strtoul(c.c_str(), nullptr, 10);
     requireNumericBody(in, path, line + 1, fields, per_point);
   }
-  if (data.size() == 1 && data[0] == "binary_compressed") requireCompressedSizes(in, path, line + 1, sizes, counts, points);
+  if (compressed) requireCompressedSizes(in, path, line + 1, sizes, counts, points);
   return geometry;
 }
 

@@ -120,6 +120,14 @@ TEST(MethodRunner, NonFiniteGuessFailsWithoutNaNPose) {
   EXPECT_FALSE(out.converged);
   EXPECT_FALSE(out.reason.empty());
   EXPECT_TRUE(out.pose.allFinite());
+  // Fuzz finding: a guess 1e12 m away made PCL's NDT 2D cast its grid cell to int (undefined behaviour).
+  for (const char* method : {"ndt2d", "icp", "psm"}) {
+    MethodRunner far(parseMethod(method));
+    const MatchOutcome o = far.match(good, good, Eigen::Vector3d(1e12, 0.0, 0.0));
+    EXPECT_FALSE(o.converged) << method;
+    EXPECT_NE(o.reason.find("farther than 10 km"), std::string::npos) << method << ": " << o.reason;
+    EXPECT_TRUE(o.pose.allFinite()) << method;
+  }
 }
 
 TEST(PoseMatrix, RoundTrip) {

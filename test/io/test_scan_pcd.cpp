@@ -232,12 +232,37 @@ TEST(ScanPCD, CompressedBlockSizesMustMatchTheHeader) {
     EXPECT_EQ(e.file(), corrupt.path());
     EXPECT_NE(std::string(e.what()).find("251658432 bytes uncompressed"), std::string::npos) << e.what();
   }
+  // PCL reads "binary_compressed<anything>" as compressed: so does the check (a second fuzz finding).
+  std::string suffixed = patched;
+  suffixed.insert(block - 1, "\xfe\xff");
+  corrupt.write(suffixed);
+  try {
+    io::loadScanPCD(corrupt.path(), back);
+    FAIL() << "expected FormatError";
+  } catch (const io::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("251658432 bytes uncompressed"), std::string::npos) << e.what();
+  }
   cut.write(bytes.substr(0, bytes.size() - 40));
   try {
     io::loadScanPCD(cut.path(), back);
     FAIL() << "expected FormatError";
   } catch (const io::FormatError& e) {
     EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ScanPCD, FieldWithCountZeroIsRejectedBeforePclReadsPastItsBuffer) {
+  // Fuzz finding: COUNT 0 for z made pcl::fromPCLPointCloud2 read past the end of the data (ASan).
+  TempFile bad(".pcd");
+  bad.write("# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 0\nWIDTH 2\nHEIGHT 1\n"
+            "POINTS 2\nDATA ascii\n1 0\n0 1\n");
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  try {
+    io::loadScanPCD(bad.path(), cloud);
+    FAIL() << "expected FormatError";
+  } catch (const io::FormatError& e) {
+    EXPECT_EQ(e.line(), 6u);
+    EXPECT_NE(std::string(e.what()).find("COUNT 0"), std::string::npos) << e.what();
   }
 }
 
