@@ -141,7 +141,13 @@ std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
         if (std::strtol(c.c_str(), nullptr, 10) < 1)
           throw FormatError(path, line, "COUNT " + c + ": every field needs a count >= 1");
     }
-    if (key == "SIZE") sizes = words(text.substr(start + key.size()));
+    if (key == "SIZE") {
+      sizes = words(text.substr(start + key.size()));
+      // A SIZE of -4 made PCL's conversion read past the end of its buffer too (a fuzz finding).
+      for (const std::string& z : sizes)
+        if (z != "1" && z != "2" && z != "4" && z != "8")
+          throw FormatError(path, line, "SIZE " + z + ": every field is 1, 2, 4 or 8 bytes");
+    }
     if (key == "WIDTH" || key == "HEIGHT" || key == "POINTS") {
       // PCL's reader allocates what the header says before reading: a scan has at most kMaxBeamCount points.
       const std::vector<std::string> value = words(text.substr(start + key.size()));

@@ -251,7 +251,7 @@ TEST(ScanPCD, CompressedBlockSizesMustMatchTheHeader) {
   }
 }
 
-TEST(ScanPCD, FieldWithCountZeroIsRejectedBeforePclReadsPastItsBuffer) {
+TEST(ScanPCD, FieldOfCountZeroOrBadSizeIsRejectedBeforePclReadsPastItsBuffer) {
   // Fuzz finding: COUNT 0 for z made pcl::fromPCLPointCloud2 read past the end of the data (ASan).
   TempFile bad(".pcd");
   bad.write("# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 0\nWIDTH 2\nHEIGHT 1\n"
@@ -263,6 +263,16 @@ TEST(ScanPCD, FieldWithCountZeroIsRejectedBeforePclReadsPastItsBuffer) {
   } catch (const io::FormatError& e) {
     EXPECT_EQ(e.line(), 6u);
     EXPECT_NE(std::string(e.what()).find("COUNT 0"), std::string::npos) << e.what();
+  }
+  // And a SIZE of -4 (the next finding of the same harness).
+  bad.write("# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 -4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
+            "POINTS 2\nDATA ascii\n1 0 0\n0 1 0\n");
+  try {
+    io::loadScanPCD(bad.path(), cloud);
+    FAIL() << "expected FormatError";
+  } catch (const io::FormatError& e) {
+    EXPECT_EQ(e.line(), 4u);
+    EXPECT_NE(std::string(e.what()).find("SIZE -4"), std::string::npos) << e.what();
   }
 }
 
