@@ -119,7 +119,7 @@ std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
                                               "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
   std::set<std::string> seen;
   std::optional<ScanGeometry> geometry;
-  std::vector<std::string> fields, sizes, counts, data;
+  std::vector<std::string> fields, sizes, types, counts, data;
   double points = 0.0;
   std::string text;
   std::size_t line = 1;
@@ -141,6 +141,7 @@ std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
         if (std::strtol(c.c_str(), nullptr, 10) < 1)
           throw FormatError(path, line, "COUNT " + c + ": every field needs a count >= 1");
     }
+    if (key == "TYPE") types = words(text.substr(start + key.size()));
     if (key == "SIZE") {
       sizes = words(text.substr(start + key.size()));
       // A SIZE of -4 made PCL's conversion read past the end of its buffer too (a fuzz finding).
@@ -165,6 +166,11 @@ std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
   for (const char* required : {"FIELDS", "SIZE", "TYPE", "WIDTH", "POINTS", "DATA"})
     if (!seen.count(required))
       throw FormatError(path, 0, std::string("not a PCD file: its header has no ") + required + " line");
+  // More FIELDS than SIZE or TYPE entries made PCL's reader dereference null (a fuzz finding).
+  if (sizes.size() != fields.size() || types.size() != fields.size() || (!counts.empty() && counts.size() != fields.size()))
+    throw FormatError(path, 0, "not a PCD file: FIELDS has " + std::to_string(fields.size()) + " names, SIZE " +
+                                   std::to_string(sizes.size()) + ", TYPE " + std::to_string(types.size()) +
+                                   ", COUNT " + std::to_string(counts.size()) + " entries (they must match)");
   // As PCL's reader decides: binary_compressed or binary by the prefix of the word after DATA, else ascii
   // (a fuzzed "binary_compressed<garbage>" went past this check as not compressed, and PCL allocated).
   const std::string format = data.empty() ? std::string() : data[0];

@@ -274,6 +274,15 @@ TEST(ScanPCD, FieldOfCountZeroOrBadSizeIsRejectedBeforePclReadsPastItsBuffer) {
     EXPECT_EQ(e.line(), 4u);
     EXPECT_NE(std::string(e.what()).find("SIZE -4"), std::string::npos) << e.what();
   }
+  // And more FIELDS than SIZE and TYPE entries (PCL dereferenced null).
+  bad.write("# .PCD v0.7\nVERSION 0.7\nFIELDS x y q y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
+            "POINTS 2\nDATA ascii\n1 0 0\n0 1 0\n");
+  try {
+    io::loadScanPCD(bad.path(), cloud);
+    FAIL() << "expected FormatError";
+  } catch (const io::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("FIELDS has 5 names, SIZE 3"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ScanPCD, HugeScansAreRejectedBeforePclAllocatesThem) {
