@@ -81,31 +81,49 @@ void requireNumericBody(std::istream& in, const std::string& path, std::size_t f
   }
 }
 
-/** \brief PCL's reader allocates and clears the uncompressed size a binary_compressed block states before
-  * checking it (a fuzzed 4-byte field made it clear 250 MB): the block must state exactly POINTS times the
-  * point size of the header, and must fit in the file. `in` is at the first byte after the header. */
-void requireCompressedSizes(std::istream& in, const std::string& path, std::size_t line,
-                            const std::vector<std::string>& sizes, const std::vector<std::string>& counts,
-                            double points) {
-  double point_size = 0.0;
+/** \brief Bytes of one point: the sum of SIZE x COUNT over the fields. */
+double pointSize(const std::vector<std::string>& sizes, const std::vector<std::string>& counts) {
+  double bytes = 0.0;
   for (std::size_t k = 0; k < sizes.size(); ++k)
-    point_size += std::strtod(sizes[k].c_str(), nullptr) *
-                  (counts.size() == sizes.size() ? std::strtod(counts[k].c_str(), nullptr) : 1.0);
+    bytes += std::strtod(sizes[k].c_str(), nullptr) *
+             (counts.size() == sizes.size() ? std::strtod(counts[k].c_str(), nullptr) : 1.0);
+  return bytes;
+}
+
+/** \brief Bytes from the stream's position to the end of the file (the position is kept). */
+double bytesLeft(std::istream& in) {
   const std::streampos body = in.tellg();
   in.seekg(0, std::ios::end);
-  const double file_bytes = static_cast<double>(in.tellg() - body);
+  const double left = static_cast<double>(in.tellg() - body);
   in.seekg(body);
+  return left;
+}
+
+/** \brief PCL's reader trusts the header's sizes (fuzz findings: it allocated and cleared the 250 MB a
+  * corrupt binary_compressed block stated, and read a binary body past the end of a short file). The
+  * body must hold POINTS points of the header's size; a compressed block must state exactly that size
+  * uncompressed and fit in the file. `in` is at the first byte after the header. */
+void requireBodySize(std::istream& in, const std::string& path, std::size_t line, bool compressed, double points,
+                     double point_size) {
+  const double needed = points * point_size;
+  const double left = bytesLeft(in);
+  if (!compressed) {
+    if (left < needed)
+      throw FormatError(path, line, "not a readable PCD file (truncated?): the header needs " + std::to_string(needed) +
+                                        " bytes of points, the file holds " + std::to_string(left));
+    return;
+  }
   std::uint32_t block[2] = {0, 0};  // compressed, uncompressed size [bytes], little endian as PCL writes them
   if (!in.read(reinterpret_cast<char*>(block), sizeof block))
     throw FormatError(path, line, "binary_compressed: the file ends before the sizes of its compressed block");
-  if (static_cast<double>(block[1]) != points * point_size)
+  if (static_cast<double>(block[1]) != needed)
     throw FormatError(path, line, "binary_compressed: the block says " + std::to_string(block[1]) +
-                                      " bytes uncompressed, the header " + std::to_string(points * point_size) +
+                                      " bytes uncompressed, the header " + std::to_string(needed) +
                                       " (POINTS x point size): corrupt file");
-  if (static_cast<double>(block[0]) > file_bytes - sizeof block)
+  if (static_cast<double>(block[0]) > left - sizeof block)
     throw FormatError(path, line, "binary_compressed: the block says " + std::to_string(block[0]) +
-                                      " compressed bytes, the file holds " +
-                                      std::to_string(file_bytes - sizeof block) + " (truncated?)");
+                                      " compressed bytes, the file holds " + std::to_string(left - sizeof block) +
+                                      " (truncated?)");
 }
 
 }  // namespace
@@ -179,8 +197,9 @@ std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
     std::size_t per_point = counts.empty() ? fields.size() : 0;  // values per point: the sum of COUNT
     for (const std::string& c : counts) per_point += std::strtoul(c.c_str(), nullptr, 10);
     requireNumericBody(in, path, line + 1, fields, per_point);
+  } else {
+    requireBodySize(in, path, line + 1, compressed, points, pointSize(sizes, counts));
   }
-  if (compressed) requireCompressedSizes(in, path, line + 1, sizes, counts, points);
   return geometry;
 }
 

@@ -205,7 +205,8 @@ TEST(ScanPCD, BadFilesGiveErrorsNamingFileAndProblem) {
   io::saveScanPCD(truncated_binary.path(), good, scan.geometry, true);
   const std::string bytes = readAll(truncated_binary.path());
   truncated_binary.write(bytes.substr(0, bytes.size() - 100));
-  expectError(truncated_binary.path(), "not a readable PCD file");
+  // Checked before PCL reads it: PCL's reader read a short binary body past the file's end (a fuzz finding).
+  expectError(truncated_binary.path(), "not a readable PCD file (truncated?): the header needs");
   too_many.write(text.substr(0, beams) + "beams=100" + text.substr(text.find('\n', beams)));
   expectError(too_many.path(), "181 points for 100 beams");
 }
