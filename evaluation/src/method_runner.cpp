@@ -4,8 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <limits>
 
-#include <pcl/filters/filter.h>
 #include <pcl/registration/icp.h>
 #include <pcl/registration/ndt_2d.h>
 #include <pcl/registration/transformation_estimation_2D.h>
@@ -23,6 +23,9 @@ namespace {
 using Point = pcl::PointXYZ;
 using Registration = pcl::Registration<Point, Point>;
 using Clock = std::chrono::steady_clock;
+
+/** Farthest return and guess a match uses [m]: no 2D laser scanner measures 10 km. */
+constexpr double kMaxMatchRange = 1e4;
 
 double microsecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
@@ -113,19 +116,30 @@ struct MethodRunner::Impl {
     if (restoresEachScan()) {
       restoration.setInputCloud(std::make_shared<ScanCloud>(in));
       restoration.filter(out);
+      if (!restoration.getFailureMessage().empty()) throw ScanModelError(restoration.getFailureMessage());
       return;
     }
     out = in;
   }
 
-  /** The cloud the matcher sees: PSM takes the beam layout with NaN, ICP and NDT the finite points. */
+  /** The cloud the matcher sees: PSM takes the beam layout with NaN, ICP and NDT the finite points.
+    * Returns beyond kMaxMatchRange are no returns for every matcher: PCL's kd-tree squares coordinates in
+    * float, so a point 1e20 m away became inf there, then NaN in ICP's estimate, then an assert (a fuzz
+    * finding). */
   ScanCloud::Ptr matcherInput(const ScanCloud& scan) const {
+    const auto usable = [](const Point& p) {
+      return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::hypot(p.x, p.y) <= kMaxMatchRange;
+    };
     auto cloud = std::make_shared<ScanCloud>();
     if (method.matcher == MatcherKind::kPsm || method.targets == TargetSource::kMoved) {  // the beam layout
       *cloud = scan;
+      const float nan = std::numeric_limits<float>::quiet_NaN();
+      for (Point& p : cloud->points)
+        if (!usable(p)) p.x = p.y = p.z = nan;
     } else {
-      pcl::Indices kept;
-      pcl::removeNaNFromPointCloud(scan, *cloud, kept);
+      cloud->header = scan.header;
+      for (const Point& p : scan.points)
+        if (usable(p)) cloud->push_back(p);
     }
     return cloud;
   }
@@ -151,9 +165,10 @@ MatchOutcome MethodRunner::match(const ScanCloud& reference, const ScanCloud& cu
                                  const Eigen::Vector3d& guess) {
   MatchOutcome outcome;
   outcome.pose = guess;
-  if (!guess.allFinite()) {
-    outcome.reason = "the guess is not finite";
-    outcome.pose.setZero();
+  if (!guess.allFinite() || guess.head<2>().norm() > kMaxMatchRange) {
+    // Farther than any return: PCL's NDT 2D cast such a pose's grid cell to int (UB, a fuzz finding).
+    outcome.reason = guess.allFinite() ? "the guess lies farther than 10 km" : "the guess is not finite";
+    if (!guess.allFinite()) outcome.pose.setZero();
     return outcome;
   }
   try {

@@ -1,5 +1,6 @@
 #include <polarscan/io/scan_pcd.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -42,7 +43,7 @@ ScanGeometry parseGeometryLine(const std::string& path, std::size_t line, const 
     } else {
       continue;  // later versions may add keys
     }
-    if (value.empty() || *end != '\0') throw FormatError(path, line, key + " is not a number in " + expected);
+    if (value.empty() || end != value.c_str() + value.size()) throw FormatError(path, line, key + " is not a number in " + expected);
   }
   if (!has_min || !has_inc || !has_beams) throw FormatError(path, line, expected);
   try {
@@ -72,12 +73,57 @@ void requireNumericBody(std::istream& in, const std::string& path, std::size_t f
     for (std::size_t k = 0; k < values.size(); ++k) {
       char* end = nullptr;
       std::strtod(values[k].c_str(), &end);
-      if (*end != '\0')
+      if (end != values[k].c_str() + values[k].size())  // a NUL inside the value is not its end
         throw FormatError(path, line, "value " + std::to_string(k + 1) +
                                           (fields.size() == values.size() ? " (" + fields[k] + ")" : std::string()) +
                                           ": expected a number, got '" + values[k] + "'");
     }
   }
+}
+
+/** \brief Bytes of one point: the sum of SIZE x COUNT over the fields. */
+double pointSize(const std::vector<std::string>& sizes, const std::vector<std::string>& counts) {
+  double bytes = 0.0;
+  for (std::size_t k = 0; k < sizes.size(); ++k)
+    bytes += std::strtod(sizes[k].c_str(), nullptr) *
+             (counts.size() == sizes.size() ? std::strtod(counts[k].c_str(), nullptr) : 1.0);
+  return bytes;
+}
+
+/** \brief Bytes from the stream's position to the end of the file (the position is kept). */
+double bytesLeft(std::istream& in) {
+  const std::streampos body = in.tellg();
+  in.seekg(0, std::ios::end);
+  const double left = static_cast<double>(in.tellg() - body);
+  in.seekg(body);
+  return left;
+}
+
+/** \brief PCL's reader trusts the header's sizes (fuzz findings: it allocated and cleared the 250 MB a
+  * corrupt binary_compressed block stated, and read a binary body past the end of a short file). The
+  * body must hold POINTS points of the header's size; a compressed block must state exactly that size
+  * uncompressed and fit in the file. `in` is at the first byte after the header. */
+void requireBodySize(std::istream& in, const std::string& path, std::size_t line, bool compressed, double points,
+                     double point_size) {
+  const double needed = points * point_size;
+  const double left = bytesLeft(in);
+  if (!compressed) {
+    if (left < needed)
+      throw FormatError(path, line, "not a readable PCD file (truncated?): the header needs " + std::to_string(needed) +
+                                        " bytes of points, the file holds " + std::to_string(left));
+    return;
+  }
+  std::uint32_t block[2] = {0, 0};  // compressed, uncompressed size [bytes], little endian as PCL writes them
+  if (!in.read(reinterpret_cast<char*>(block), sizeof block))
+    throw FormatError(path, line, "binary_compressed: the file ends before the sizes of its compressed block");
+  if (static_cast<double>(block[1]) != needed)
+    throw FormatError(path, line, "binary_compressed: the block says " + std::to_string(block[1]) +
+                                      " bytes uncompressed, the header " + std::to_string(needed) +
+                                      " (POINTS x point size): corrupt file");
+  if (static_cast<double>(block[0]) > left - sizeof block)
+    throw FormatError(path, line, "binary_compressed: the block says " + std::to_string(block[0]) +
+                                      " compressed bytes, the file holds " + std::to_string(left - sizeof block) +
+                                      " (truncated?)");
 }
 
 }  // namespace
@@ -91,7 +137,8 @@ std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
                                               "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
   std::set<std::string> seen;
   std::optional<ScanGeometry> geometry;
-  std::vector<std::string> fields, counts, data;
+  std::vector<std::string> fields, sizes, types, counts, data;
+  double points = 0.0;
   std::string text;
   std::size_t line = 1;
   for (; std::getline(in, text); ++line) {
@@ -105,7 +152,30 @@ std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
                                     "HEIGHT VIEWPOINT POINTS DATA), got '" + text.substr(0, 60) + "'");
     seen.insert(key);
     if (key == "FIELDS" || key == "COLUMNS") fields = words(text.substr(start + key.size()));
-    if (key == "COUNT") counts = words(text.substr(start + key.size()));
+    if (key == "COUNT") {
+      counts = words(text.substr(start + key.size()));
+      // A field of COUNT 0 made PCL's conversion read past the end of its buffer (a fuzz finding).
+      for (const std::string& c : counts)
+        if (std::strtol(c.c_str(), nullptr, 10) < 1)
+          throw FormatError(path, line, "COUNT " + c + ": every field needs a count >= 1");
+    }
+    if (key == "TYPE") types = words(text.substr(start + key.size()));
+    if (key == "SIZE") {
+      sizes = words(text.substr(start + key.size()));
+      // A SIZE of -4 made PCL's conversion read past the end of its buffer too (a fuzz finding).
+      for (const std::string& z : sizes)
+        if (z != "1" && z != "2" && z != "4" && z != "8")
+          throw FormatError(path, line, "SIZE " + z + ": every field is 1, 2, 4 or 8 bytes");
+    }
+    if (key == "WIDTH" || key == "HEIGHT" || key == "POINTS") {
+      // PCL's reader allocates what the header says before reading: a scan has at most kMaxBeamCount points.
+      const std::vector<std::string> value = words(text.substr(start + key.size()));
+      const unsigned long long n = value.empty() ? 0 : std::strtoull(value[0].c_str(), nullptr, 10);
+      if (n > ScanGeometry::kMaxBeamCount)
+        throw FormatError(path, line, key + " " + value[0] + " is more than the " +
+                                          std::to_string(ScanGeometry::kMaxBeamCount) + " beams a scan may have");
+      if (key == "POINTS") points = static_cast<double>(n);
+    }
     if (key == "DATA") {  // end of the header
       data = words(text.substr(start + key.size()));
       break;
@@ -114,19 +184,33 @@ std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
   for (const char* required : {"FIELDS", "SIZE", "TYPE", "WIDTH", "POINTS", "DATA"})
     if (!seen.count(required))
       throw FormatError(path, 0, std::string("not a PCD file: its header has no ") + required + " line");
-  if (data.size() == 1 && data[0] == "ascii") {
+  // More FIELDS than SIZE or TYPE entries made PCL's reader dereference null (a fuzz finding).
+  if (sizes.size() != fields.size() || types.size() != fields.size() || (!counts.empty() && counts.size() != fields.size()))
+    throw FormatError(path, 0, "not a PCD file: FIELDS has " + std::to_string(fields.size()) + " names, SIZE " +
+                                   std::to_string(sizes.size()) + ", TYPE " + std::to_string(types.size()) +
+                                   ", COUNT " + std::to_string(counts.size()) + " entries (they must match)");
+  // As PCL's reader decides: binary_compressed or binary by the prefix of the word after DATA, else ascii
+  // (a fuzzed "binary_compressed<garbage>" went past this check as not compressed, and PCL allocated).
+  const std::string format = data.empty() ? std::string() : data[0];
+  const bool compressed = format.rfind("binary_compressed", 0) == 0;
+  if (!compressed && format.rfind("binary", 0) != 0) {
     std::size_t per_point = counts.empty() ? fields.size() : 0;  // values per point: the sum of COUNT
     for (const std::string& c : counts) per_point += std::strtoul(c.c_str(), nullptr, 10);
     requireNumericBody(in, path, line + 1, fields, per_point);
+  } else {
+    requireBodySize(in, path, line + 1, compressed, points, pointSize(sizes, counts));
   }
   return geometry;
 }
 
-void insertScanPCDGeometry(const std::string& path, const ScanGeometry& geometry) {
+void finishScanPCD(const std::string& temporary, const std::string& path, const ScanGeometry& geometry) {
   std::string content;
   {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw FormatError(path, 0, "cannot reopen the PCD file just written");
+    std::ifstream in(temporary, std::ios::binary);
+    if (!in) {
+      std::remove(temporary.c_str());
+      throw FormatError(path, 0, "cannot reopen the PCD file just written");
+    }
     content.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
   char line[160];
@@ -134,9 +218,17 @@ void insertScanPCDGeometry(const std::string& path, const ScanGeometry& geometry
                 geometry.angle_increment, geometry.beam_count);
   const std::size_t first_eol = content.find('\n');
   content.insert(first_eol == std::string::npos ? 0 : first_eol + 1, line);
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << content;
-  if (!out) throw FormatError(path, 0, "cannot write PCD file");
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out << content;
+    out.flush();
+    if (!out) {
+      out.close();
+      std::remove(temporary.c_str());
+      throw FormatError(path, 0, "cannot write PCD file");
+    }
+  }
+  commitTemporaryFile(temporary, path);
 }
 
 }  // namespace detail

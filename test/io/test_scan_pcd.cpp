@@ -205,9 +205,111 @@ TEST(ScanPCD, BadFilesGiveErrorsNamingFileAndProblem) {
   io::saveScanPCD(truncated_binary.path(), good, scan.geometry, true);
   const std::string bytes = readAll(truncated_binary.path());
   truncated_binary.write(bytes.substr(0, bytes.size() - 100));
-  expectError(truncated_binary.path(), "not a readable PCD file");
+  // Checked before PCL reads it: PCL's reader read a short binary body past the file's end (a fuzz finding).
+  expectError(truncated_binary.path(), "not a readable PCD file (truncated?): the header needs");
   too_many.write(text.substr(0, beams) + "beams=100" + text.substr(text.find('\n', beams)));
   expectError(too_many.path(), "181 points for 100 beams");
+}
+
+TEST(ScanPCD, CompressedBlockSizesMustMatchTheHeader) {
+  // Fuzz finding: PCL allocates and clears the uncompressed size the block states (250 MB from 4 bytes).
+  const PolarScan scan = roomScan();
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  fromPolarScan(scan, cloud);
+  TempFile good(".pcd"), corrupt(".pcd"), cut(".pcd");
+  ASSERT_EQ(pcl::io::savePCDFileBinaryCompressed(good.path(), cloud), 0);
+  pcl::PointCloud<pcl::PointXYZ> back;
+  EXPECT_EQ(io::loadScanPCD(good.path(), back).beam_count, scan.geometry.beam_count);
+  std::string bytes = readAll(good.path());
+  const std::size_t block = bytes.find("DATA binary_compressed\n") + 23;
+  std::string patched = bytes;
+  const std::uint32_t huge = 0x0f0000c0u;
+  patched.replace(block + 4, 4, reinterpret_cast<const char*>(&huge), 4);
+  corrupt.write(patched);
+  try {
+    io::loadScanPCD(corrupt.path(), back);
+    FAIL() << "expected FormatError";
+  } catch (const io::FormatError& e) {
+    EXPECT_EQ(e.file(), corrupt.path());
+    EXPECT_NE(std::string(e.what()).find("251658432 bytes uncompressed"), std::string::npos) << e.what();
+  }
+  // PCL reads "binary_compressed<anything>" as compressed: so does the check (a second fuzz finding).
+  std::string suffixed = patched;
+  suffixed.insert(block - 1, "\xfe\xff");
+  corrupt.write(suffixed);
+  try {
+    io::loadScanPCD(corrupt.path(), back);
+    FAIL() << "expected FormatError";
+  } catch (const io::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("251658432 bytes uncompressed"), std::string::npos) << e.what();
+  }
+  cut.write(bytes.substr(0, bytes.size() - 40));
+  try {
+    io::loadScanPCD(cut.path(), back);
+    FAIL() << "expected FormatError";
+  } catch (const io::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ScanPCD, FieldOfCountZeroOrBadSizeIsRejectedBeforePclReadsPastItsBuffer) {
+  // Fuzz finding: COUNT 0 for z made pcl::fromPCLPointCloud2 read past the end of the data (ASan).
+  TempFile bad(".pcd");
+  bad.write("# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 0\nWIDTH 2\nHEIGHT 1\n"
+            "POINTS 2\nDATA ascii\n1 0\n0 1\n");
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  try {
+    io::loadScanPCD(bad.path(), cloud);
+    FAIL() << "expected FormatError";
+  } catch (const io::FormatError& e) {
+    EXPECT_EQ(e.line(), 6u);
+    EXPECT_NE(std::string(e.what()).find("COUNT 0"), std::string::npos) << e.what();
+  }
+  // And a SIZE of -4 (the next finding of the same harness).
+  bad.write("# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 -4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
+            "POINTS 2\nDATA ascii\n1 0 0\n0 1 0\n");
+  try {
+    io::loadScanPCD(bad.path(), cloud);
+    FAIL() << "expected FormatError";
+  } catch (const io::FormatError& e) {
+    EXPECT_EQ(e.line(), 4u);
+    EXPECT_NE(std::string(e.what()).find("SIZE -4"), std::string::npos) << e.what();
+  }
+  // And more FIELDS than SIZE and TYPE entries (PCL dereferenced null).
+  bad.write("# .PCD v0.7\nVERSION 0.7\nFIELDS x y q y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
+            "POINTS 2\nDATA ascii\n1 0 0\n0 1 0\n");
+  try {
+    io::loadScanPCD(bad.path(), cloud);
+    FAIL() << "expected FormatError";
+  } catch (const io::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("FIELDS has 5 names, SIZE 3"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ScanPCD, HugeScansAreRejectedBeforePclAllocatesThem) {
+  // A header claiming two billion points would make PCL's reader allocate 24 GB before reading a byte.
+  TempFile huge(".pcd");
+  huge.write("# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2000000000\n"
+             "HEIGHT 1\nPOINTS 2000000000\nDATA binary\n");
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  try {
+    io::loadScanPCD(huge.path(), cloud);
+    FAIL() << "expected FormatError";
+  } catch (const io::FormatError& e) {
+    EXPECT_EQ(e.line(), 7u);
+    EXPECT_NE(std::string(e.what()).find("WIDTH 2000000000 is more than the 100000 beams"), std::string::npos)
+        << e.what();
+  }
+  // The largest allowed scan reads back.
+  ScanGeometry g = ScanGeometry::centered(ScanGeometry::kMaxBeamCount, 2.0 * M_PI - 1e-3);
+  PolarScan scan;
+  scan.geometry = g;
+  scan.ranges.assign(g.beam_count, 5.0f);
+  fromPolarScan(scan, cloud);
+  io::saveScanPCD(huge.path(), cloud, g, true);
+  pcl::PointCloud<pcl::PointXYZ> back;
+  EXPECT_EQ(io::loadScanPCD(huge.path(), back).beam_count, ScanGeometry::kMaxBeamCount);
+  EXPECT_EQ(back.size(), ScanGeometry::kMaxBeamCount);
 }
 
 TEST(ScanPCD, SaveRejectsInvalidGeometryAndOffGridPoints) {
