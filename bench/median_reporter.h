@@ -11,6 +11,18 @@
 namespace polarscan {
 namespace bench {
 
+/** \brief A benchmark program's main(): runs the benchmarks the arguments select into a `Reporter` (a
+  * MedianReporter that prints its summary in Finalize()). Returns 1 on an unrecognized argument. */
+template <typename Reporter>
+int runBenchmarks(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  Reporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}
+
 class MedianReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {

@@ -2,6 +2,9 @@
 // A scan pair as the benchmarked matchers take it: the beam layout with NaN (PSM, the robust pipeline) and
 // the NaN-free clouds (PCL's ICP, whose asserts abort on NaN).
 
+#include <vector>
+
+#include <benchmark/benchmark.h>
 #include <pcl/filters/filter.h>
 #include <pcl/point_types.h>
 
@@ -25,6 +28,20 @@ inline PairClouds pairClouds(const PolarScan& reference, const PolarScan& curren
   pcl::removeNaNFromPointCloud(*p.target, *p.dense_target, kept);
   pcl::removeNaNFromPointCloud(*p.source, *p.dense_source, kept);
   return p;
+}
+
+/** \brief One match per benchmark iteration, the pairs in turn, on the NaN-free clouds (PCL's ICP). */
+template <typename Registration>
+void alignDenseInTurn(benchmark::State& state, Registration& registration, const std::vector<PairClouds>& pairs) {
+  Cloud aligned;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const PairClouds& p = pairs[k++ % pairs.size()];
+    registration.setInputTarget(p.dense_target);
+    registration.setInputSource(p.dense_source);
+    registration.align(aligned);
+    benchmark::DoNotOptimize(aligned.data());
+  }
 }
 
 }  // namespace bench

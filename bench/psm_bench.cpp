@@ -101,15 +101,7 @@ void BM_PsmCachedTarget(benchmark::State& state) {
 void BM_Icp(benchmark::State& state) {
   const std::vector<Pair>& ps = pairs(modelOf(state));
   pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;  // PCL defaults
-  Cloud aligned;
-  std::size_t k = 0;
-  for (auto _ : state) {
-    const Pair& p = ps[k++ % ps.size()];
-    icp.setInputTarget(p.dense_target);
-    icp.setInputSource(p.dense_source);
-    icp.align(aligned);
-    benchmark::DoNotOptimize(aligned.data());
-  }
+  polarscan::bench::alignDenseInTurn(state, icp, ps);
 }
 
 BENCHMARK(BM_Psm)->Arg(181)->Arg(1081)->Unit(benchmark::kMicrosecond)->Repetitions(5);
@@ -134,11 +126,4 @@ class SummaryReporter : public polarscan::bench::MedianReporter {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  SummaryReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  benchmark::Shutdown();
-  return 0;
-}
+int main(int argc, char** argv) { return polarscan::bench::runBenchmarks<SummaryReporter>(argc, argv); }

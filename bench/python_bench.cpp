@@ -124,12 +124,7 @@ class SummaryReporter : public polarscan::bench::MedianReporter {
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   writeEmptyScan();
-  py::scoped_interpreter interpreter;
-  SummaryReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  benchmark::Shutdown();
-  return 0;
+  py::scoped_interpreter interpreter;  // alive while the benchmarks run
+  return polarscan::bench::runBenchmarks<SummaryReporter>(argc, argv);
 }

@@ -72,15 +72,7 @@ void BM_IcpConsecutive(benchmark::State& state) {
   for (std::size_t i = 1; i < log.scans.size() && pairs.size() < 200; i += 10)
     pairs.push_back(polarscan::bench::pairClouds(log.scans[i - 1].frame.scan, log.scans[i].frame.scan));
   pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;  // PCL defaults
-  Cloud aligned;
-  std::size_t k = 0;
-  for (auto _ : state) {
-    const auto& p = pairs[k++ % pairs.size()];
-    icp.setInputTarget(p.dense_target);
-    icp.setInputSource(p.dense_source);
-    icp.align(aligned);
-    benchmark::DoNotOptimize(aligned.data());
-  }
+  polarscan::bench::alignDenseInTurn(state, icp, pairs);
 }
 
 BENCHMARK(BM_Odometry)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
@@ -104,11 +96,4 @@ class SummaryReporter : public polarscan::bench::MedianReporter {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  SummaryReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  benchmark::Shutdown();
-  return 0;
-}
+int main(int argc, char** argv) { return polarscan::bench::runBenchmarks<SummaryReporter>(argc, argv); }
