@@ -107,6 +107,17 @@ RunRestoration restoreRun(const RunContext& c, std::size_t is, std::size_t ie, I
   if (result.used == Interpolation::kPolynomial &&
       !(usableNeighbour(c, static_cast<long>(is) - 2, left) && usableNeighbour(c, static_cast<long>(ie) + 2, right)))
     result.used = Interpolation::kLinear;
+  // Eq. (19)'s samples g_{is-2}, g_{is-1}, g_{ie+1}, g_{ie+2} at their places; Eq. (20) needs four distinct
+  // places (at a segment's end g_N = g_{N-1} shares the place of N-1).
+  CurvatureSample samples[4];
+  if (result.used == Interpolation::kPolynomial) {
+    samples[0] = leftCurvature(is - 2);
+    samples[1] = g_left;
+    samples[2] = g_right;
+    samples[3] = forwardCurvature(c.segmentation, c.curvature, ie + 2);
+    for (int k = 0; k < 3; ++k)
+      if (!(samples[k].position < samples[k + 1].position)) result.used = Interpolation::kLinear;
+  }
 
   if (result.used == Interpolation::kCartesian) {
     for (std::size_t j = is; j <= ie; ++j) out[j - is] = cartesianLinear(c.points[left], c.points[right], j, is, ie);
@@ -115,10 +126,8 @@ RunRestoration restoreRun(const RunContext& c, std::size_t is, std::size_t ie, I
   scratch.resize(l + 1);  // the step directions from is-1 to ie+1, step k at its middle is-1 + k + 1/2
   const auto stepMiddle = [&](std::size_t k) { return static_cast<double>(left + k) + 0.5; };
   if (result.used == Interpolation::kPolynomial) {
-    // Eq. (19) with n = 3 through g_{is-2}, g_{is-1}, g_{ie+1}, g_{ie+2} at their places, in beams
-    // relative to is - 1 and angles unwrapped around g_{is-1} (well conditioned at 1081 beams).
-    const CurvatureSample samples[4] = {leftCurvature(is - 2), g_left, g_right,
-                                        forwardCurvature(c.segmentation, c.curvature, ie + 2)};
+    // Eq. (19) with n = 3, in beams relative to is - 1 and angles unwrapped around g_{is-1} (well
+    // conditioned at 1081 beams).
     Eigen::Vector4d t, g;
     for (int k = 0; k < 4; ++k) {
       t[k] = samples[k].position - static_cast<double>(left);
@@ -135,7 +144,7 @@ RunRestoration restoreRun(const RunContext& c, std::size_t is, std::size_t ie, I
     for (std::size_t k = 0; k <= l; ++k) scratch[k] = nearestCurvature(g_left.value, g_right.value, k, l);
   }
   result.closure_error = reconstructChain(c.points[left], c.points[right], scratch.data(), l, out);
-  if (result.closure_error > c.max_chain_closure * (c.points[right] - c.points[left]).norm()) {
+  if (!(result.closure_error <= c.max_chain_closure * (c.points[right] - c.points[left]).norm())) {  // NaN too
     result.used = Interpolation::kCartesian;
     for (std::size_t j = is; j <= ie; ++j) out[j - is] = cartesianLinear(c.points[left], c.points[right], j, is, ie);
   }

@@ -421,6 +421,28 @@ TEST(Interpolation, PolynomialFollowsACubicCurvatureFunction) {
   }
 }
 
+TEST(Interpolation, PolynomialFallsBackToLinearWhenTwoSamplesShareTheirPlace) {
+  // ie + 2 is the last point of its segment: g_N = g_{N-1} takes the chord of ie + 1, so both right-hand
+  // samples sit at the same place and Eq. (20) has no unique cubic. The run falls back to the line of
+  // Eq. (15), and every point stays finite and on the line y = 1.
+  ScanPoints p;
+  for (int i = 0; i < 9; ++i) p.emplace_back(i, 1.0);
+  const ScanSegmentation s = oneSegment(p.size());
+  CurvatureFunction c;
+  computeCurvatureFunction(p, s, 0.01, c);
+  ASSERT_EQ(forwardCurvature(s, c, 7).position, forwardCurvature(s, c, 8).position);
+  const std::vector<std::uint8_t> target{0, 0, 0, 0, 1, 1, 1, 0, 0};
+  const RunContext context{p, c, s, target, 0.01, 0.5};
+  std::vector<double> scratch;
+  Eigen::Vector2d out[3];
+  const RunRestoration r = restoreRun(context, 4, 6, Interpolation::kPolynomial, scratch, out);
+  EXPECT_EQ(r.used, Interpolation::kLinear);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(out[k].x(), k + 4.0, 1e-9);
+    EXPECT_NEAR(out[k].y(), 1.0, 1e-9);
+  }
+}
+
 TEST(Interpolation, ChainFromTwoDifferentSurfacesFallsBackToCartesian) {
   // Left surface runs along +x to (2, 0); the right one leaves (3, 0) at ~153 deg: the linear chain
   // from 0 to 153 deg curls up and misses (3, 0) by more than d / 2.

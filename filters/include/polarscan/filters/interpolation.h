@@ -77,9 +77,10 @@ struct RunContext {
 /** \brief Result of restoring one run of targets. */
 struct RunRestoration {
   /** \brief The interpolation actually used: kPolynomial falls back to kLinear without two usable
-    * neighbours on each side (same segment as the anchor, returns, not targets); the curvature methods
-    * fall back to kCartesian when an anchor has no curvature value (a one-point segment) or the chain's
-    * closure error exceeds max_chain_closure * d. */
+    * neighbours on each side (same segment as the anchor, returns, not targets) or when two of its four
+    * samples share their place (a segment's last point); the curvature methods fall back to kCartesian
+    * when an anchor has no curvature value (a one-point segment) or the chain's closure error exceeds
+    * max_chain_closure * d (or is not finite). */
   Interpolation used = Interpolation::kLinear;
   /** \brief Distance of the chain's virtual end from point ie+1 before closing (see reconstructChain)
     * [m]; 0 for kCartesian. */
