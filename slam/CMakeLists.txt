@@ -9,6 +9,9 @@ polarscan_add_library(slam
     src/loop_closure.cpp
     src/slam.cpp
     src/occupancy_grid.cpp
+    src/local_map.cpp
+    src/scan_refinement.cpp
+    src/scan_deskew.cpp
   DEPENDS polarscan::robust polarscan::registration Eigen3::Eigen)
 target_link_libraries(polarscan_slam PRIVATE Ceres::ceres)
 

@@ -1,0 +1,94 @@
+#include <polarscan/slam/local_map.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace polarscan {
+namespace slam {
+
+void LocalMapConfig::validate() const {
+  const auto fail = [](const char* name, double value, const char* range) {
+    throw std::invalid_argument(std::string("local map ") + name + " = " + std::to_string(value) +
+                                " is out of range (" + range + ")");
+  };
+  if (!(cell_size > 0.0) || !std::isfinite(cell_size)) fail("cell_size", cell_size, "> 0");
+  if (min_points < 2) fail("min_points", static_cast<double>(min_points), ">= 2");
+  if (!(max_flatness > 0.0 && max_flatness <= 1.0)) fail("max_flatness", max_flatness, "0 to 1");
+}
+
+LocalMap::LocalMap(const LocalMapConfig& config) : config_(config) { config_.validate(); }
+
+void LocalMap::clear() {
+  cells_.clear();
+  points_ = 0;
+  scans_ = 0;
+}
+
+std::int64_t LocalMap::key(long ix, long iy) const {
+  return (static_cast<std::int64_t>(ix) << 32) ^ (static_cast<std::int64_t>(iy) & 0xffffffffLL);
+}
+
+void LocalMap::insert(const std::vector<Eigen::Vector2d>& points, const Pose2& pose) {
+  const double c = std::cos(pose.z()), s = std::sin(pose.z());
+  for (const Eigen::Vector2d& p : points) {
+    const double x = pose.x() + c * p.x() - s * p.y(), y = pose.y() + s * p.x() + c * p.y();
+    Moments& m = cells_[key(std::lround(std::floor(x / config_.cell_size)), std::lround(std::floor(y / config_.cell_size)))];
+    // Raw moments: at |x| = 20 m the scatter's rounding error is about x^2 * 1e-16 = 4e-14 m^2, far under
+    // the (1 cm)^2 range noise.
+    m.n += 1.0;
+    m.x += x;
+    m.y += y;
+    m.xx += x * x;
+    m.xy += x * y;
+    m.yy += y * y;
+    ++points_;
+  }
+  ++scans_;
+}
+
+std::optional<MapLine> LocalMap::line(const Eigen::Vector2d& point) const {
+  // The moments of the 2 x 2 cells whose centres surround the point, bilinearly weighted by the point's place
+  // between those centres: the fitted line moves continuously with the point, so Gauss-Newton converges.
+  const double u = point.x() / config_.cell_size - 0.5, v = point.y() / config_.cell_size - 0.5;
+  const double fu = std::floor(u), fv = std::floor(v);
+  const long ix = static_cast<long>(fu), iy = static_cast<long>(fv);
+  const double au = u - fu, av = v - fv;
+  Moments sum;
+  for (long dx = 0; dx <= 1; ++dx)
+    for (long dy = 0; dy <= 1; ++dy) {
+      const auto it = cells_.find(key(ix + dx, iy + dy));
+      if (it == cells_.end()) continue;
+      const Moments& m = it->second;
+      const double w = (dx ? au : 1.0 - au) * (dy ? av : 1.0 - av);
+      sum.n += w * m.n;
+      sum.x += w * m.x;
+      sum.y += w * m.y;
+      sum.xx += w * m.xx;
+      sum.xy += w * m.xy;
+      sum.yy += w * m.yy;
+      sum.count += m.n;
+    }
+  if (sum.count < static_cast<double>(config_.min_points) || !(sum.n > 1e-9)) return std::nullopt;
+  const double mx = sum.x / sum.n, my = sum.y / sum.n;
+  const double cxx = sum.xx / sum.n - mx * mx, cxy = sum.xy / sum.n - mx * my, cyy = sum.yy / sum.n - my * my;
+  // Eigenvalues of the 2 x 2 scatter; the normal is the eigenvector of the smaller one.
+  const double half_trace = 0.5 * (cxx + cyy);
+  const double radius = std::sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
+  const double large = half_trace + radius, small = std::max(0.0, half_trace - radius);
+  if (!(large > 0.0) || small > config_.max_flatness * large) return std::nullopt;
+  // Both rows of (C - small I) v = 0 give the normal, (cxy, small - cxx) and (small - cyy, cxy): the longer
+  // is the better conditioned (one of them vanishes for an axis-aligned line).
+  Eigen::Vector2d a(cxy, small - cxx), b(small - cyy, cxy);
+  Eigen::Vector2d normal = a.squaredNorm() >= b.squaredNorm() ? a : b;
+  const double length = normal.norm();
+  if (!(length > 0.0)) return std::nullopt;
+  MapLine line;
+  line.centroid = Eigen::Vector2d(mx, my);
+  line.normal = normal / length;
+  line.points = static_cast<std::size_t>(sum.count);
+  return line;
+}
+
+}  // namespace slam
+}  // namespace polarscan
