@@ -45,6 +45,11 @@ void addInputOptions(CommandLine& cl) {
        "wheel odometry noise T,TM,R,RR: sigma_t = T + TM * distance [m], sigma_theta = R [deg] + RR * turn "
        "(fused with each match within a 3-dof chi^2 gate of 11.34)")
       ("no-odometry-fusion", po::bool_switch(), "use the log's odometry as motion prior only, never fuse it")
+      ("refine-keyframes", po::value<std::size_t>()->default_value(5),
+       "refine every match against a local map of this many keyframes (point-to-line; 0: PSM alone)")
+      ("scan-timing", po::value<std::string>()->default_value("0,0"),
+       "SWEEP,INTERLACE [ms]: first-to-last beam time of a sweep and the odd beams' delay (SICK LMS200 at "
+       "0.5 deg: 6.67,13.33), to deskew the returns with the sensor's velocity")
       ("map-resolution", po::value<double>()->default_value(0.05), "occupancy grid cell [m]")
       ("quiet", po::bool_switch(), "no summary on stdout");
   addMatcherOptions(cl);
@@ -97,6 +102,15 @@ slam::SlamConfig slamConfig(const CommandLine& cl, bool closures) {
     throw UsageError("--odometry-noise '" + cl.get<std::string>("odometry-noise") + "': expected T,TM,R,RR");
   }
   config.odometry.fuse_odometry = !cl.get<bool>("no-odometry-fusion");
+  config.odometry.refinement_keyframes = cl.get<std::size_t>("refine-keyframes");
+  const std::vector<std::string> timing = splitList(cl.get<std::string>("scan-timing"));
+  try {
+    if (timing.size() != 2) throw std::invalid_argument("two values");
+    config.odometry.timing.sweep_duration = std::stod(timing[0]) * 1e-3;
+    config.odometry.timing.interlace_delay = std::stod(timing[1]) * 1e-3;
+  } catch (const std::exception&) {
+    throw UsageError("--scan-timing '" + cl.get<std::string>("scan-timing") + "': expected SWEEP,INTERLACE in ms");
+  }
   if (closures) {
     config.loop_closure.search_radius = cl.get<double>("search-radius");
     config.loop_closure.max_search_radius = std::max(config.loop_closure.max_search_radius, config.loop_closure.search_radius);
@@ -165,9 +179,9 @@ void printSummary(const slam::ScanLog& log, const slam::Slam& slam, double total
                   bool closures) {
   const slam::SlamTiming& t = slam.timing();
   std::printf("input        %s\nscans        %zu\nkeyframes    %zu\nfailed       %zu matches (the prior stands)\n"
-              "fused        %zu matches with the log's odometry\n",
+              "fused        %zu matches with the log's odometry\nrefined      %zu matches against the local map\n",
               log.source.c_str(), log.scans.size(), slam.keyframes().size(), slam.odometry().failedMatches(),
-              slam.odometry().fusedMatches());
+              slam.odometry().fusedMatches(), slam.odometry().refinedMatches());
   if (closures) {
     const slam::LoopClosureStats& s = slam.closureStats();
     std::printf("closures     %zu accepted of %zu candidates (rejected: %zu not converged, %zu residual, %zu overlap, "

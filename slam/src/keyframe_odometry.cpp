@@ -42,10 +42,13 @@ void OdometryConfig::validate() const {
   requirePositive(prior_sigma_per_radian, "prior_sigma_per_radian");
   requirePositive(prior_disagreement_translation, "prior_disagreement_translation");
   requirePositive(prior_disagreement_rotation, "prior_disagreement_rotation");
+  local_map.validate();
+  refinement.validate();
+  timing.validate();
 }
 
 KeyframeOdometry::KeyframeOdometry(const OdometryConfig& config)
-    : config_((config.validate(), config)), matcher_(boundedMatcher(config)) {}
+    : config_((config.validate(), config)), matcher_(boundedMatcher(config)), local_map_(config.local_map) {}
 
 std::vector<Pose2> KeyframeOdometry::motionPriors(const ScanFrame& frame) const {
   const std::size_t n = scans_.size();
@@ -103,10 +106,31 @@ bool KeyframeOdometry::fuse(ScanMatch& m, const Pose2& odometry_motion) const {
   return true;
 }
 
+void KeyframeOdometry::rebuildLocalMap() {
+  local_map_.clear();
+  const std::size_t k = keyframes_.size() - 1;
+  const std::size_t first = k + 1 > config_.refinement_keyframes ? k + 1 - config_.refinement_keyframes : 0;
+  for (std::size_t j = first; j <= k; ++j)
+    local_map_.insert(keyframes_[j].points, between(keyframes_[k].pose, keyframes_[j].pose));
+  local_map_stale_ = false;
+}
+
+bool KeyframeOdometry::refine(ScanMatch& m, const std::vector<Eigen::Vector2d>& points) {
+  if (local_map_stale_) rebuildLocalMap();
+  const Refinement r = refineScan(local_map_, points, m.pose, config_.refinement);
+  if (!r.converged) return false;
+  m.pose = r.pose;
+  m.covariance = r.covariance;
+  return true;
+}
+
 bool KeyframeOdometry::add(const ScanFrame& frame) {
+  const bool refining = config_.refinement_keyframes > 0;
   if (keyframes_.empty()) {
     matcher_.setReference(frame.scan);
-    keyframes_.push_back({0, frame.timestamp, frame.scan, origin_, frame.odometry});
+    keyframes_.push_back({0, frame.timestamp, frame.scan, origin_, frame.odometry, {}});
+    if (refining) keyframes_.back().points = deskewedPoints(frame.scan, Pose2::Zero(), config_.timing, config_.refinement.max_range);
+    local_map_stale_ = true;
     scans_.push_back({frame.timestamp, 0, Pose2::Zero(), true});
     last_odometry_ = frame.odometry;
     return true;
@@ -126,13 +150,25 @@ bool KeyframeOdometry::add(const ScanFrame& frame) {
     }
   }
   if (!m.converged) ++failed_;
+  // The sensor's velocity since the previous scan (its own frame), to deskew the returns with.
+  std::vector<Eigen::Vector2d> points;
+  bool refined = false;
+  if (refining) {
+    const Pose2 previous = scanPose(scans_.size() - 1);
+    const Pose2 now = compose(keyframe.pose, m.converged ? m.pose : guess);
+    const double dt = frame.timestamp - scans_.back().timestamp;
+    const Pose2 velocity = dt > 0.0 ? Pose2(between(previous, now) / dt) : Pose2(Pose2::Zero());
+    points = deskewedPoints(frame.scan, velocity, config_.timing, config_.refinement.max_range);
+    refined = m.converged && refine(m, points);
+    if (refined) ++refined_;
+  }
   // The odometry since the keyframe, where both scans have it.
   std::optional<Pose2> odometry_motion;
   if (frame.odometry && keyframe.odometry) odometry_motion = between(*keyframe.odometry, *frame.odometry);
   const bool fused = m.converged && config_.fuse_odometry && odometry_motion && fuse(m, *odometry_motion);
   if (fused) ++fused_;
   const Pose2 relative = m.converged ? m.pose : guess;
-  scans_.push_back({frame.timestamp, k, relative, m.converged, fused});
+  scans_.push_back({frame.timestamp, k, relative, m.converged, fused, refined});
   last_odometry_ = frame.odometry;
   const bool far = relative.head<2>().norm() > config_.keyframe_distance || std::abs(relative.z()) > config_.keyframe_angle;
   if (!far) return false;  // a failed match keeps the keyframe: a stalled scanner must not drift
@@ -140,7 +176,9 @@ bool KeyframeOdometry::add(const ScanFrame& frame) {
   const Eigen::Matrix3d covariance =
       m.converged ? edgeCovariance(m.covariance) : priorCovariance(relative, odometry_motion.has_value());
   constraints_.push_back({k, k + 1, relative, covariance, m.converged});
-  keyframes_.push_back({scans_.size() - 1, frame.timestamp, frame.scan, compose(keyframe.pose, relative), frame.odometry});
+  keyframes_.push_back(
+      {scans_.size() - 1, frame.timestamp, frame.scan, compose(keyframe.pose, relative), frame.odometry, std::move(points)});
+  local_map_stale_ = true;
   scans_.back().keyframe = k + 1;
   scans_.back().relative = Pose2::Zero();
   matcher_.setReference(frame.scan);
@@ -158,6 +196,7 @@ void KeyframeOdometry::setKeyframePoses(const std::vector<Pose2>& poses) {
     throw std::invalid_argument("setKeyframePoses: " + std::to_string(poses.size()) + " poses for " +
                                 std::to_string(keyframes_.size()) + " keyframes");
   for (std::size_t k = 0; k < poses.size(); ++k) keyframes_[k].pose = poses[k];
+  local_map_stale_ = true;
 }
 
 }  // namespace slam

@@ -36,10 +36,12 @@ void LoopClosureConfig::validate() const {
   require(max_mahalanobis > 0.0, "max_mahalanobis", max_mahalanobis, "> 0");
   require(min_sigma_translation >= 0.0, "min_sigma_translation", min_sigma_translation, ">= 0");
   require(min_sigma_rotation >= 0.0, "min_sigma_rotation", min_sigma_rotation, ">= 0");
+  local_map.validate();
+  refinement.validate();
 }
 
 LoopClosureDetector::LoopClosureDetector(const LoopClosureConfig& config)
-    : config_((config.validate(), config)), matcher_(config.matcher) {}
+    : config_((config.validate(), config)), matcher_(config.matcher), local_map_(config.local_map) {}
 
 std::vector<std::pair<std::size_t, Eigen::Matrix3d>> LoopClosureDetector::candidates(
     const std::vector<Keyframe>& keyframes, const std::vector<PoseConstraint>& odometry) const {
@@ -79,8 +81,25 @@ std::vector<std::pair<std::size_t, Eigen::Matrix3d>> LoopClosureDetector::candid
   return found;
 }
 
-bool LoopClosureDetector::verify(const Keyframe& reference, const Keyframe& current, std::size_t from, std::size_t to,
+bool LoopClosureDetector::refine(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to,
+                                 ScanMatch& m) {
+  const std::size_t half = config_.refinement_keyframes / 2;
+  const std::size_t first = from > half ? from - half : 0;
+  const std::size_t last = std::min(first + config_.refinement_keyframes, to);  // keyframes before `to` only
+  local_map_.clear();
+  for (std::size_t j = first; j < last; ++j)
+    local_map_.insert(keyframes[j].points, between(keyframes[from].pose, keyframes[j].pose));
+  const Refinement r = refineScan(local_map_, keyframes[to].points, m.pose, config_.refinement);
+  if (!r.converged) return false;
+  m.pose = r.pose;
+  m.covariance = r.covariance;
+  return true;
+}
+
+bool LoopClosureDetector::verify(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to,
                                  const Eigen::Matrix3d& accumulated, LoopClosure& closure) {
+  const Keyframe& reference = keyframes[from];
+  const Keyframe& current = keyframes[to];
   const Pose2 guess = between(reference.pose, current.pose);
   const double sigma = largestTranslationSigma(accumulated);
   std::vector<Eigen::Vector2d> offsets{Eigen::Vector2d::Zero()};
@@ -100,7 +119,7 @@ bool LoopClosureDetector::verify(const Keyframe& reference, const Keyframe& curr
   std::size_t* rejected = &stats_.not_converged;
   for (const Eigen::Vector2d& offset : offsets) {
     const Pose2 start(guess.x() + offset.x(), guess.y() + offset.y(), guess.z());
-    const ScanMatch m = matcher_.match(current.scan, start);
+    ScanMatch m = matcher_.match(current.scan, start);
     ++stats_.matches;
     ++closure.guesses;
     if (!m.converged) continue;
@@ -117,13 +136,17 @@ bool LoopClosureDetector::verify(const Keyframe& reference, const Keyframe& curr
       continue;
     }
     const double t = config_.min_sigma_translation, r = config_.min_sigma_rotation;
-    const Eigen::Matrix3d match_covariance = m.covariance + Eigen::Vector3d(t * t, t * t, r * r).asDiagonal().toDenseMatrix();
+    Eigen::Matrix3d match_covariance = m.covariance + Eigen::Vector3d(t * t, t * t, r * r).asDiagonal().toDenseMatrix();
     Eigen::Vector3d e = m.pose - guess;
     e.z() = wrapAngle(e.z());
     const double d2 = e.dot((accumulated + match_covariance).ldlt().solve(e));
     if (!(d2 <= config_.max_mahalanobis)) {
       rejected = &stats_.inconsistent;
       continue;
+    }
+    if (config_.refinement_keyframes > 0 && !current.points.empty() && refine(keyframes, from, to, m)) {
+      ++stats_.refined;
+      match_covariance = m.covariance + Eigen::Vector3d(t * t, t * t, r * r).asDiagonal().toDenseMatrix();
     }
     closure.constraint = {from, to, m.pose, match_covariance, true};
     closure.mean_residual = m.mean_residual;
@@ -142,7 +165,7 @@ std::vector<LoopClosure> LoopClosureDetector::detect(const std::vector<Keyframe>
   const std::size_t k = keyframes.size() - 1;
   for (const auto& candidate : candidates(keyframes, odometry)) {
     LoopClosure closure;
-    if (verify(keyframes[candidate.first], keyframes[k], candidate.first, k, candidate.second, closure))
+    if (verify(keyframes, candidate.first, k, candidate.second, closure))
       closures.push_back(closure);
   }
   return closures;

@@ -6,8 +6,11 @@
 
 #include <Eigen/Core>
 
+#include <polarscan/slam/local_map.h>
 #include <polarscan/slam/pose2.h>
+#include <polarscan/slam/scan_deskew.h>
 #include <polarscan/slam/scan_frame.h>
+#include <polarscan/slam/scan_refinement.h>
 #include <polarscan/slam/scan_matcher.h>
 
 namespace polarscan {
@@ -59,6 +62,18 @@ struct OdometryConfig {
   /** \brief The same for the rotation [rad]; default 5 deg; range > 0. */
   double prior_disagreement_rotation = 5.0 * M_PI / 180.0;
 
+  /** \brief Every converged match is refined against a local map of this many keyframes, the current one
+    * and those before it, placed by their current estimates (point-to-line, refineScan()) [keyframes];
+    * default 5; range >= 0 (0: PSM's match stands, no refinement). */
+  std::size_t refinement_keyframes = 5;
+  /** \brief The local map the refinement aligns to. */
+  LocalMapConfig local_map;
+  /** \brief The refinement (max_correction_* bound how far it may move PSM's match). */
+  RefinementConfig refinement;
+  /** \brief When the beams are measured: the returns are deskewed with the sensor's velocity (from the
+    * match against the previous scan) before the refinement and the local map; default instantaneous. */
+  ScanTiming timing;
+
   /** \brief Throws std::invalid_argument naming the first parameter out of range. */
   void validate() const;
 };
@@ -70,6 +85,8 @@ struct Keyframe {
   PolarScan scan;
   Pose2 pose = Pose2::Zero();  ///< [m, m, rad], world frame
   std::optional<Pose2> odometry;  ///< the log's odometry pose of its scan, where the log has one
+  /** \brief Its returns in its frame, deskewed (OdometryConfig::timing) [m]; empty without refinement. */
+  std::vector<Eigen::Vector2d> points;
 };
 
 /** \brief A relative pose measurement between two keyframes (an odometry edge or a loop closure). */
@@ -88,6 +105,7 @@ struct TrackedScan {
   Pose2 relative = Pose2::Zero();  ///< its pose in that keyframe's frame [m, m, rad]
   bool matched = false;  ///< the match converged (false: the motion prior stands)
   bool fused = false;    ///< the match was fused with the log's odometry
+  bool refined = false;  ///< the match was refined against the local map
 };
 
 /** \brief Keyframe odometry: each scan is matched against the current keyframe (whose preprocessing PSM
@@ -122,6 +140,8 @@ class KeyframeOdometry {
   void setKeyframePoses(const std::vector<Pose2>& poses);
   /** \brief Matches that did not converge so far. */
   std::size_t failedMatches() const { return failed_; }
+  /** \brief Matches refined against the local map so far. */
+  std::size_t refinedMatches() const { return refined_; }
   /** \brief Matches fused with the odometry so far. */
   std::size_t fusedMatches() const { return fused_; }
   const OdometryConfig& getConfig() const { return config_; }
@@ -135,6 +155,11 @@ class KeyframeOdometry {
   /** \brief Fuses the match `m` (in place) with the odometry motion since the keyframe; true when fused. */
   bool fuse(ScanMatch& m, const Pose2& odometry_motion) const;
   Eigen::Matrix3d edgeCovariance(const Eigen::Matrix3d& match) const;
+  /** \brief Refines the converged match `m` (in place) of scan `points` against the local map; true when
+    * the refinement converged. */
+  bool refine(ScanMatch& m, const std::vector<Eigen::Vector2d>& points);
+  /** \brief Rebuilds the local map around the current keyframe from the keyframes' current poses. */
+  void rebuildLocalMap();
 
   OdometryConfig config_;
   ScanMatcher matcher_;
@@ -145,6 +170,9 @@ class KeyframeOdometry {
   std::optional<Pose2> last_odometry_;
   std::size_t failed_ = 0;
   std::size_t fused_ = 0;
+  std::size_t refined_ = 0;
+  LocalMap local_map_;
+  bool local_map_stale_ = true;
 };
 
 }  // namespace slam

@@ -7,6 +7,8 @@
 #include <Eigen/Core>
 
 #include <polarscan/slam/keyframe_odometry.h>
+#include <polarscan/slam/local_map.h>
+#include <polarscan/slam/scan_refinement.h>
 #include <polarscan/slam/scan_matcher.h>
 
 namespace polarscan {
@@ -53,6 +55,15 @@ struct LoopClosureConfig {
     * 0.25 deg; range >= 0. */
   double min_sigma_translation = 0.01;
   double min_sigma_rotation = 0.25 * M_PI / 180.0;
+  /** \brief A closure that passed the gates is refined against a local map of this many keyframes centred on
+    * the earlier one (its neighbours along the path, placed by their current estimates), when the keyframes
+    * carry their points (OdometryConfig::refinement_keyframes > 0) [keyframes]; default 5; range >= 0 (0:
+    * PSM's match stands). */
+  std::size_t refinement_keyframes = 5;
+  /** \brief The local map of that refinement. */
+  LocalMapConfig local_map;
+  /** \brief The refinement of closures. */
+  RefinementConfig refinement;
 
   /** \brief Throws std::invalid_argument naming the first parameter out of range. */
   void validate() const;
@@ -76,6 +87,7 @@ struct LoopClosureStats {
   std::size_t covariance = 0;  ///< rejected by max_sigma_translation
   std::size_t inconsistent = 0;  ///< rejected by max_mahalanobis
   std::size_t matches = 0;     ///< PSM runs (grid starts included)
+  std::size_t refined = 0;     ///< accepted closures refined against a local map
 };
 
 /** \brief Loop closure detection and verification for the newest keyframe.
@@ -103,12 +115,16 @@ class LoopClosureDetector {
   const LoopClosureConfig& getConfig() const { return config_; }
 
  private:
-  bool verify(const Keyframe& reference, const Keyframe& current, std::size_t from, std::size_t to,
+  bool verify(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to,
               const Eigen::Matrix3d& accumulated, LoopClosure& closure);
+  /** \brief Refines the closure's match `m` of keyframe `to` against the local map around `from`; true
+    * when the refinement converged (then `m` holds it). */
+  bool refine(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to, ScanMatch& m);
 
   LoopClosureConfig config_;
   ScanMatcher matcher_;
   LoopClosureStats stats_;
+  LocalMap local_map_;
 };
 
 }  // namespace slam
