@@ -1,6 +1,8 @@
 #include <polarscan/slam/local_map.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -17,23 +19,58 @@ void LocalMapConfig::validate() const {
   if (!(max_flatness > 0.0 && max_flatness <= 1.0)) fail("max_flatness", max_flatness, "0 to 1");
 }
 
-LocalMap::LocalMap(const LocalMapConfig& config) : config_(config) { config_.validate(); }
+LocalMap::LocalMap(const LocalMapConfig& config) : config_(config), slots_(1024) { config_.validate(); }
 
 void LocalMap::clear() {
-  cells_.clear();
+  std::fill(slots_.begin(), slots_.end(), Slot());
+  used_ = 0;
   points_ = 0;
   scans_ = 0;
 }
 
-std::int64_t LocalMap::key(long ix, long iy) const {
-  return (static_cast<std::int64_t>(ix) << 32) ^ (static_cast<std::int64_t>(iy) & 0xffffffffLL);
+std::size_t LocalMap::slot(long ix, long iy) const {
+  // Fibonacci hashing of the two indices; slots_.size() is a power of two.
+  const std::uint64_t h = (static_cast<std::uint64_t>(ix) * 0x9E3779B97F4A7C15ULL) ^
+                          (static_cast<std::uint64_t>(iy) * 0xC2B2AE3D27D4EB4FULL);
+  return static_cast<std::size_t>((h ^ (h >> 29)) & (slots_.size() - 1));
+}
+
+const LocalMap::Moments* LocalMap::find(long ix, long iy) const {
+  for (std::size_t i = slot(ix, iy);; i = (i + 1) & (slots_.size() - 1)) {
+    const Slot& s = slots_[i];
+    if (!s.used) return nullptr;
+    if (s.ix == ix && s.iy == iy) return &s.moments;
+  }
+}
+
+LocalMap::Moments& LocalMap::cell(long ix, long iy) {
+  if (2 * (used_ + 1) > slots_.size()) grow();  // at most half full: probes stay short
+  for (std::size_t i = slot(ix, iy);; i = (i + 1) & (slots_.size() - 1)) {
+    Slot& s = slots_[i];
+    if (!s.used) {
+      s.used = true;
+      s.ix = ix;
+      s.iy = iy;
+      ++used_;
+      return s.moments;
+    }
+    if (s.ix == ix && s.iy == iy) return s.moments;
+  }
+}
+
+void LocalMap::grow() {
+  std::vector<Slot> old(2 * slots_.size());
+  old.swap(slots_);
+  used_ = 0;
+  for (const Slot& s : old)
+    if (s.used) cell(s.ix, s.iy) = s.moments;
 }
 
 void LocalMap::insert(const std::vector<Eigen::Vector2d>& points, const Pose2& pose) {
   const double c = std::cos(pose.z()), s = std::sin(pose.z());
   for (const Eigen::Vector2d& p : points) {
     const double x = pose.x() + c * p.x() - s * p.y(), y = pose.y() + s * p.x() + c * p.y();
-    Moments& m = cells_[key(std::lround(std::floor(x / config_.cell_size)), std::lround(std::floor(y / config_.cell_size)))];
+    Moments& m = cell(static_cast<long>(std::floor(x / config_.cell_size)), static_cast<long>(std::floor(y / config_.cell_size)));
     // Raw moments: at |x| = 20 m the scatter's rounding error is about x^2 * 1e-16 = 4e-14 m^2, far under
     // the (1 cm)^2 range noise.
     m.n += 1.0;
@@ -57,9 +94,9 @@ std::optional<MapLine> LocalMap::line(const Eigen::Vector2d& point) const {
   Moments sum;
   for (long dx = 0; dx <= 1; ++dx)
     for (long dy = 0; dy <= 1; ++dy) {
-      const auto it = cells_.find(key(ix + dx, iy + dy));
-      if (it == cells_.end()) continue;
-      const Moments& m = it->second;
+      const Moments* found = find(ix + dx, iy + dy);
+      if (!found) continue;
+      const Moments& m = *found;
       const double w = (dx ? au : 1.0 - au) * (dy ? av : 1.0 - av);
       sum.n += w * m.n;
       sum.x += w * m.x;

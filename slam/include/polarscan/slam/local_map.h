@@ -1,9 +1,7 @@
 #pragma once
 
 #include <cstddef>
-#include <cstdint>
 #include <optional>
-#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
@@ -65,10 +63,23 @@ class LocalMap {
     double n = 0.0, x = 0.0, y = 0.0, xx = 0.0, xy = 0.0, yy = 0.0;
     double count = 0.0;  ///< unweighted points (in sums only)
   };
-  std::int64_t key(long ix, long iy) const;
+  /** \brief The cell (ix, iy), nullptr when it holds no point. */
+  const Moments* find(long ix, long iy) const;
+  /** \brief The cell (ix, iy), created empty when absent. */
+  Moments& cell(long ix, long iy);
+  std::size_t slot(long ix, long iy) const;
+  void grow();
 
   LocalMapConfig config_;
-  std::unordered_map<std::int64_t, Moments> cells_;
+  /** \brief Open addressing with linear probing, a power of two slots (the map is rebuilt for every
+    * keyframe: std::unordered_map's lookups were a third of the odometry's time). */
+  struct Slot {
+    long ix = 0, iy = 0;
+    bool used = false;
+    Moments moments;
+  };
+  std::vector<Slot> slots_;
+  std::size_t used_ = 0;
   std::size_t points_ = 0;
   std::size_t scans_ = 0;
 };

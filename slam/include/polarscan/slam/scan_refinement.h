@@ -36,8 +36,8 @@ struct RefinementConfig {
   /** \brief The same for the rotation [rad]; default 2 deg; range > 0. */
   double max_correction_rotation = 2.0 * M_PI / 180.0;
   /** \brief Converged when a step moves less than this [m] (and than its rotation counterpart, this over
-    * 10 m, in rad); default 1e-4; range > 0. */
-  double step_tolerance = 1e-4;
+    * 10 m, in rad); default 5e-4 (1e-4: the same MIT CSAIL errors at 1.5x the refinement time); range > 0. */
+  double step_tolerance = 5e-4;
   /** \brief Directions in which the normal equations' eigenvalue is under this share of the largest are
     * degenerate (a corridor along its axis): the pose keeps its start there [fraction]; default 1e-3;
     * range [0, 1). */
