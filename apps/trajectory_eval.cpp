@@ -6,6 +6,7 @@
 
 #include <polarscan/io/relations.h>
 #include <polarscan/slam/logged_scans.h>
+#include <polarscan/slam/map_consistency.h>
 #include <polarscan/slam/trajectory.h>
 #include <polarscan/slam/trajectory_metrics.h>
 
@@ -37,6 +38,45 @@ void printStatistics(const char* label, const slam::ErrorStatistics& s) {
               kRadToDeg * s.std_rotation);
 }
 
+/** \brief The map consistency of `trajectory` and of the chained local relations on the chain's scans. */
+void printConsistency(const CommandLine& cl, const slam::Trajectory& trajectory, const std::string& path,
+                      const std::vector<io::Relation>& relations) {
+  const std::string file = cl.get<std::string>("consistency");
+  requireInputFile(file, "--consistency");
+  const slam::ScanLog log = slam::readCarmenScans(file);
+  const slam::ScanTiming timing = scanTimingOption(cl);
+  std::vector<double> log_times;
+  for (const auto& s : log.scans) log_times.push_back(s.frame.timestamp);
+  const slam::Trajectory chain = slam::chainRelations(relations);
+  std::vector<std::vector<Eigen::Vector2d>> points;
+  std::vector<slam::Pose2> estimated, chained;
+  for (std::size_t c = 0; c < chain.times.size(); ++c) {
+    const long scan = io::findNearestTimestamp(log_times, chain.times[c]);
+    const long i = io::findNearestTimestamp(trajectory.times, chain.times[c]);
+    if (scan < 0 || i < 0) continue;
+    // Deskewed with the trajectory's velocity there (central difference).
+    slam::Pose2 velocity = slam::Pose2::Zero();
+    if (i > 0 && i + 1 < static_cast<long>(trajectory.poses.size())) {
+      const double dt = trajectory.times[i + 1] - trajectory.times[i - 1];
+      if (dt > 0.0) velocity = slam::between(trajectory.poses[i - 1], trajectory.poses[i + 1]) / dt;
+    }
+    points.push_back(slam::deskewedPoints(log.scans[scan].frame.scan, velocity, timing, 20.0));
+    estimated.push_back(trajectory.poses[i]);
+    chained.push_back(chain.poses[c]);
+  }
+  std::printf("# map consistency on the %zu scans the local relations chain (of %zu): mean distance of each scan's\n"
+              "# returns to the lines of its 3 + 3 neighbours' map, all placed by the same poses\n",
+              points.size(), chain.times.size());
+  std::printf("%-12s %8s %12s %10s\n", "poses", "scans", "mean_mm", "matched%");
+  for (const auto& [label, poses] : {std::pair<const char*, const std::vector<slam::Pose2>*>{"trajectory", &estimated},
+                                     {"relations", &chained}}) {
+    const slam::MapConsistency m = slam::mapConsistency(points, *poses);
+    std::printf("%-12s %8zu %12.3f %10.1f\n", label, m.scans, 1000.0 * m.mean_distance,
+                100.0 * static_cast<double>(m.matched) / static_cast<double>(std::max<std::size_t>(m.returns, 1)));
+  }
+  (void)path;
+}
+
 int relations(const CommandLine& cl, const slam::Trajectory& trajectory, const std::string& path) {
   const std::string file = cl.get<std::string>("relations");
   requireInputFile(file, "--relations");
@@ -57,6 +97,7 @@ int relations(const CommandLine& cl, const slam::Trajectory& trajectory, const s
   std::printf("%-12s %8s %10s %10s %10s %10s %10s\n", "metric", "count", "mean_t_cm", "std_t_cm", "max_t_cm",
               "mean_r_deg", "std_r_deg");
   printStatistics("relations", r.statistics);
+  if (cl.has("consistency")) printConsistency(cl, trajectory, path, all);
   return kExitOk;
 }
 
@@ -101,7 +142,32 @@ int keyframes(const CommandLine& cl, const slam::Trajectory& trajectory, const s
 void addTrajectoryEvalOptions(CommandLine& cl) {
   cl.options()("trajectory", po::value<std::string>(),
                "evaluate a trajectory (t x y theta per line, as polarscan odometry/slam write it) instead of "
-               "methods: against --relations REL (all relations, Kuemmerle metric) or --keyframes LOG (ATE, RPE)");
+               "methods: against --relations REL (all relations, Kuemmerle metric) or --keyframes LOG (ATE, RPE)")
+      ("consistency", po::value<std::string>(),
+       "with --trajectory and --relations: the CARMEN LOG of the scans; also print how consistently the "
+       "trajectory and the chained local relations lay the scans on each other (mean point-to-line distance)");
+  addScanTimingOption(cl);
+}
+
+void addScanTimingOption(CommandLine& cl) {
+  cl.options()("scan-timing", po::value<std::string>()->default_value("0,0"),
+               "SWEEP,INTERLACE [ms]: first-to-last beam time of a sweep and the odd beams' delay (SICK LMS200 "
+               "at 0.5 deg: 6.67,13.33), to deskew the returns with the sensor's velocity");
+}
+
+slam::ScanTiming scanTimingOption(const CommandLine& cl) {
+  const std::string text = cl.get<std::string>("scan-timing");
+  const std::vector<std::string> values = splitList(text);
+  slam::ScanTiming timing;
+  try {
+    if (values.size() != 2) throw std::invalid_argument("two values");
+    timing.sweep_duration = std::stod(values[0]) * 1e-3;
+    timing.interlace_delay = std::stod(values[1]) * 1e-3;
+    timing.validate();
+  } catch (const std::exception&) {
+    throw UsageError("--scan-timing '" + text + "': expected SWEEP,INTERLACE in ms, both >= 0");
+  }
+  return timing;
 }
 
 int runTrajectoryEval(const CommandLine& cl) {
@@ -109,6 +175,7 @@ int runTrajectoryEval(const CommandLine& cl) {
   requireInputFile(path, "--trajectory");
   if (cl.has("relations") == cl.has("keyframes"))
     throw UsageError("--trajectory needs exactly one of --relations REL, --keyframes LOG");
+  if (cl.has("consistency") && !cl.has("relations")) throw UsageError("--consistency LOG needs --relations REL");
   if (cl.has("log") || cl.has("pairs") || cl.has("bag"))
     throw UsageError("--trajectory takes no --log, --pairs or --bag (the trajectory holds the poses)");
   const slam::Trajectory trajectory = slam::readTrajectoryTsv(path);

@@ -12,6 +12,7 @@ polarscan_add_library(slam
     src/local_map.cpp
     src/scan_refinement.cpp
     src/scan_deskew.cpp
+    src/map_consistency.cpp
   DEPENDS polarscan::robust polarscan::registration Eigen3::Eigen)
 target_link_libraries(polarscan_slam PRIVATE Ceres::ceres)
 

@@ -20,6 +20,7 @@
 #include "matcher_options.h"
 #include "progress_bar.h"
 #include "svg_writer.h"
+#include "trajectory_eval.h"
 
 namespace po = boost::program_options;
 
@@ -47,11 +48,9 @@ void addInputOptions(CommandLine& cl) {
       ("no-odometry-fusion", po::bool_switch(), "use the log's odometry as motion prior only, never fuse it")
       ("refine-keyframes", po::value<std::size_t>()->default_value(5),
        "refine every match against a local map of this many keyframes (point-to-line; 0: PSM alone)")
-      ("scan-timing", po::value<std::string>()->default_value("0,0"),
-       "SWEEP,INTERLACE [ms]: first-to-last beam time of a sweep and the odd beams' delay (SICK LMS200 at "
-       "0.5 deg: 6.67,13.33), to deskew the returns with the sensor's velocity")
       ("map-resolution", po::value<double>()->default_value(0.05), "occupancy grid cell [m]")
       ("quiet", po::bool_switch(), "no summary on stdout");
+  addScanTimingOption(cl);
   addMatcherOptions(cl);
 }
 
@@ -103,14 +102,7 @@ slam::SlamConfig slamConfig(const CommandLine& cl, bool closures) {
   }
   config.odometry.fuse_odometry = !cl.get<bool>("no-odometry-fusion");
   config.odometry.refinement_keyframes = cl.get<std::size_t>("refine-keyframes");
-  const std::vector<std::string> timing = splitList(cl.get<std::string>("scan-timing"));
-  try {
-    if (timing.size() != 2) throw std::invalid_argument("two values");
-    config.odometry.timing.sweep_duration = std::stod(timing[0]) * 1e-3;
-    config.odometry.timing.interlace_delay = std::stod(timing[1]) * 1e-3;
-  } catch (const std::exception&) {
-    throw UsageError("--scan-timing '" + cl.get<std::string>("scan-timing") + "': expected SWEEP,INTERLACE in ms");
-  }
+  config.odometry.timing = scanTimingOption(cl);
   if (closures) {
     config.loop_closure.search_radius = cl.get<double>("search-radius");
     config.loop_closure.max_search_radius = std::max(config.loop_closure.max_search_radius, config.loop_closure.search_radius);
@@ -185,9 +177,9 @@ void printSummary(const slam::ScanLog& log, const slam::Slam& slam, double total
   if (closures) {
     const slam::LoopClosureStats& s = slam.closureStats();
     std::printf("closures     %zu accepted of %zu candidates (rejected: %zu not converged, %zu residual, %zu overlap, "
-                "%zu covariance, %zu inconsistent; %zu matches)\n",
+                "%zu covariance, %zu inconsistent; %zu matches; %zu refined)\n",
                 s.accepted, s.candidates, s.not_converged, s.residual, s.overlap, s.covariance, s.inconsistent,
-                s.matches);
+                s.matches, s.refined);
     std::printf("optimised    %zu times\n", slam.optimizations());
   }
   std::printf("time         %.3f s total: matching %.3f s (%.0f scans/s), loop search %.3f s, optimisation %.3f s\n",

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -45,6 +47,32 @@ RelationEvaluation evaluateRelations(const Trajectory& trajectory, const std::ve
     out.errors.push_back(evaluation::poseError(estimate, Pose2(r.x, r.y, r.yaw)));
   }
   out.statistics = errorStatistics(out.errors);
+  return out;
+}
+
+Trajectory chainRelations(const std::vector<io::Relation>& relations, double max_gap) {
+  if (!(max_gap > 0.0)) throw std::invalid_argument("chainRelations: max_gap must be > 0 s");
+  std::map<double, std::vector<std::pair<double, Pose2>>> joined;  // time -> (other time, its pose seen from here)
+  for (const io::Relation& r : relations) {
+    if (std::abs(r.t2 - r.t1) > max_gap) continue;
+    const Pose2 z(r.x, r.y, r.yaw);
+    joined[r.t1].emplace_back(r.t2, z);
+    joined[r.t2].emplace_back(r.t1, inversePlanarPose(z));
+  }
+  if (joined.empty()) throw std::invalid_argument("chainRelations: no relation within " + std::to_string(max_gap) + " s");
+  std::map<double, Pose2> placed{{joined.begin()->first, Pose2::Zero()}};
+  std::deque<double> queue{joined.begin()->first};
+  while (!queue.empty()) {
+    const double t = queue.front();
+    queue.pop_front();
+    for (const auto& [other, z] : joined[t])
+      if (placed.emplace(other, compose(placed[t], z)).second) queue.push_back(other);
+  }
+  Trajectory out;
+  for (const auto& [t, pose] : placed) {
+    out.times.push_back(t);
+    out.poses.push_back(pose);
+  }
   return out;
 }
 

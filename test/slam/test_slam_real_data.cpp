@@ -8,6 +8,8 @@
 
 #include <polarscan/io/relations.h>
 #include <polarscan/slam/logged_scans.h>
+#include <polarscan/slam/map_consistency.h>
+#include <polarscan/slam/scan_deskew.h>
 #include <polarscan/slam/slam.h>
 #include <polarscan/slam/trajectory_metrics.h>
 
@@ -23,9 +25,13 @@ const std::string kShared = std::getenv("POLARSCAN_SHARED_DATA") ? std::getenv("
                                                                  : POLARSCAN_SHARED_DATA_DIR;
 constexpr double kDeg = M_PI / 180.0;
 
-Trajectory runOn(const ScanLog& log, bool closures, bool robust = false) {
+// The SICK LMS200 of MIT CSAIL at 0.5 deg: a 6.67 ms sweep, the odd beams one mirror turn (13.33 ms) later.
+ScanTiming lms200Interlaced() { return ScanTiming{6.67e-3, 13.33e-3}; }
+
+Trajectory runOn(const ScanLog& log, bool closures, bool robust = false, const ScanTiming& timing = ScanTiming()) {
   SlamConfig config;
   config.loop_closures = closures;
+  config.odometry.timing = timing;
   config.odometry.matcher.robust = robust;
   config.loop_closure.matcher.robust = robust;
   Slam slam(config);
@@ -67,15 +73,35 @@ TEST(SlamRealData, WholeMitCsailLogOnAllRelations) {
   const ScanLog log = readCarmenScans(clf);
   const auto relations = io::readRelations(kShared + "/mit-csail/mit-csail.relations");
   ASSERT_EQ(relations.size(), 1172u);
-  const RelationEvaluation psm = evaluateRelations(runOn(log, false), relations);
-  const RelationEvaluation slam = evaluateRelations(runOn(log, true), relations);
+  const RelationEvaluation psm = evaluateRelations(runOn(log, false, false, lms200Interlaced()), relations);
+  const Trajectory trajectory = runOn(log, true, false, lms200Interlaced());
+  const RelationEvaluation slam = evaluateRelations(trajectory, relations);
   ASSERT_EQ(slam.errors.size(), 1172u);
-  // Measured (docs/slam.md): PSM odometry 51 cm / 1.9 deg (its drift on the 128 long relations), SLAM 2.7 cm /
-  // 0.34 deg. The loops must close: SLAM well under a tenth of the odometry's error.
+  // Measured (docs/slam.md): PSM odometry 51 cm / 1.9 deg (its drift on the 128 long relations), SLAM 2.6 cm /
+  // 0.32 deg. The loops must close: SLAM well under a tenth of the odometry's error.
   EXPECT_GT(psm.statistics.mean_translation, 0.2);
-  EXPECT_LT(slam.statistics.mean_translation, 0.035);
-  EXPECT_LT(slam.statistics.mean_rotation, 0.4 * kDeg);
+  EXPECT_LT(slam.statistics.mean_translation, 0.03);
+  EXPECT_LT(slam.statistics.mean_rotation, 0.35 * kDeg);
   EXPECT_LT(slam.statistics.max_translation, 0.5);
+
+  // The scans of the local relations' chain lie tighter on each other by SLAM's poses than by the poses the
+  // relations chain to (measured 8.1 mm against 13.4 mm): the 2.5 cm left on the local relations is not a
+  // misalignment the scans show.
+  const Trajectory chain = chainRelations(relations);
+  std::vector<std::vector<Eigen::Vector2d>> points;
+  std::vector<Pose2> estimated, chained;
+  for (std::size_t c = 0; c < chain.times.size(); ++c) {
+    const long i = io::findNearestTimestamp(trajectory.times, chain.times[c]);
+    ASSERT_GE(i, 1);
+    const Pose2 velocity = between(trajectory.poses[i - 1], trajectory.poses[i + 1]) /
+                           (trajectory.times[i + 1] - trajectory.times[i - 1]);
+    points.push_back(deskewedPoints(log.scans[i].frame.scan, velocity, lms200Interlaced(), 20.0));
+    estimated.push_back(trajectory.poses[i]);
+    chained.push_back(chain.poses[c]);
+  }
+  const MapConsistency by_slam = mapConsistency(points, estimated), by_relations = mapConsistency(points, chained);
+  EXPECT_LT(by_slam.mean_distance, 0.75 * by_relations.mean_distance);
+  EXPECT_GT(by_slam.matched, by_relations.matched);
 }
 
 TEST(SlamRealData, StationaryBagDoesNotDrift) {

@@ -34,6 +34,14 @@ struct RelationEvaluation {
 RelationEvaluation evaluateRelations(const Trajectory& trajectory, const std::vector<io::Relation>& relations,
                                      double tolerance = 1e-3);
 
+/** \brief The poses the relations within `max_gap` [s] of each other (default 2, range > 0) imply: a
+  * spanning tree of the relations, breadth first from the earliest time (at the origin), each relation's
+  * time t2 placed at compose(pose(t1), relation) (or the reverse). Times are sorted; a relation closing a
+  * cycle is not used, a time not joined to the earliest one gets no pose. The local relations of MIT CSAIL
+  * form one chain over 1045 scans, so this is the trajectory they stand for.
+  * \throws std::invalid_argument when no relation lies within max_gap. */
+Trajectory chainRelations(const std::vector<io::Relation>& relations, double max_gap = 2.0);
+
 /** \brief Absolute trajectory error: the RMSE (and mean) of the position errors after the rigid 2D alignment
   * (rotation and translation, no scale; Horn/Umeyama) of `estimate` onto `truth` (same count, paired). */
 struct AbsoluteTrajectoryError {
