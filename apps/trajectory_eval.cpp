@@ -97,6 +97,16 @@ int relations(const CommandLine& cl, const slam::Trajectory& trajectory, const s
   std::printf("%-12s %8s %10s %10s %10s %10s %10s\n", "metric", "count", "mean_t_cm", "std_t_cm", "max_t_cm",
               "mean_r_deg", "std_r_deg");
   printStatistics("relations", r.statistics);
+  // The local relations (scans at most 2 s apart, as evaluation::relationPairs) and the long ones.
+  std::vector<evaluation::PoseError> local, far;
+  std::size_t e = 0;
+  for (const io::Relation& relation : all) {
+    if (io::findNearestTimestamp(trajectory.times, relation.t1) < 0 || io::findNearestTimestamp(trajectory.times, relation.t2) < 0)
+      continue;
+    (std::abs(relation.t2 - relation.t1) <= 2.0 ? local : far).push_back(r.errors[e++]);
+  }
+  printStatistics("local", slam::errorStatistics(local));
+  printStatistics("long", slam::errorStatistics(far));
   if (cl.has("consistency")) printConsistency(cl, trajectory, path, all);
   return kExitOk;
 }

@@ -31,9 +31,15 @@ cp "$work/mit/map.svg" "$figs/slam-mit-csail.svg"
     "keyframe angle 20 deg:--keyframe-angle 20" "search radius 1 m:--search-radius 1" "search radius 4 m:--search-radius 4" \
     "max candidates 2:--max-candidates 2" "max candidates 10:--max-candidates 10" \
     "odometry noise x0.4:--odometry-noise 0.002,0.008,0.4,0.04" "odometry noise x2.5:--odometry-noise 0.0125,0.05,2.5,0.25" \
-    "matcher psm+moved:--matcher psm+moved" "matcher psm+linear+moved:--matcher psm+linear+moved"; do
+    "matcher psm+moved:--matcher psm+moved" "matcher psm+linear+moved:--matcher psm+linear+moved" \
+    "no refinement (PSM alone):--refine-keyframes 0" "refinement keyframes 1:--refine-keyframes 1" \
+    "refinement keyframes 10:--refine-keyframes 10" "no deskewing:--scan-timing 0,0" \
+    "no refinement, no deskewing:--refine-keyframes 0 --scan-timing 0,0"; do
+    options=${variant#*:}
+    # The main job's sensor timing (scripts/slam-main-job.sh) unless the variant sets its own.
+    case "$options" in *--scan-timing*) ;; *) options="$options --scan-timing 6.67,13.33" ;; esac
     # shellcheck disable=SC2086  # the options are words
-    time=$("$bin" slam "$log" --out "$work/variant" ${variant#*:} | awk '$1 == "time" { print $2 " s" }')
+    time=$("$bin" slam "$log" --out "$work/variant" $options | awk '$1 == "time" { print $2 " s" }')
     "$bin" eval --trajectory "$work/variant/trajectory.tsv" --relations "$relations" |
       awk -v name="${variant%%:*}" -v time="$time" '$1 == "relations" { printf "%-34s %10s %10s %10s %10s  %s\n", name, $3, $4, $6, $7, time }'
   done
