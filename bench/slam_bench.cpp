@@ -42,6 +42,8 @@ void run(benchmark::State& state, bool closures) {
   for (auto _ : state) {
     polarscan::slam::SlamConfig config;
     config.loop_closures = closures;
+    // The log's SICK LMS200 at 0.5 deg, as scripts/slam-main-job.sh runs it: interlaced, deskewed.
+    config.odometry.timing = polarscan::slam::ScanTiming{6.67e-3, 13.33e-3};
     polarscan::slam::Slam slam(config);
     slam.setOrigin(log.origin);
     for (const auto& s : log.scans) slam.add(s.frame);
