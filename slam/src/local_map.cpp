@@ -3,16 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <stdexcept>
-#include <string>
+
+#include "parameter_error.h"
 
 namespace polarscan {
 namespace slam {
 
 void LocalMapConfig::validate() const {
   const auto fail = [](const char* name, double value, const char* range) {
-    throw std::invalid_argument(std::string("local map ") + name + " = " + std::to_string(value) +
-                                " is out of range (" + range + ")");
+    throwOutOfRange("local map", name, value, range);
   };
   if (!(cell_size > 0.0) || !std::isfinite(cell_size)) fail("cell_size", cell_size, "> 0");
   if (min_points < 2) fail("min_points", static_cast<double>(min_points), ">= 2");

@@ -1,18 +1,18 @@
 #include <polarscan/slam/scan_refinement.h>
 
 #include <cmath>
-#include <stdexcept>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
+
+#include "parameter_error.h"
 
 namespace polarscan {
 namespace slam {
 
 void RefinementConfig::validate() const {
   const auto fail = [](const char* name, double value, const char* range) {
-    throw std::invalid_argument(std::string("refinement ") + name + " = " + std::to_string(value) +
-                                " is out of range (" + range + ")");
+    throwOutOfRange("refinement", name, value, range);
   };
   if (max_iterations < 1) fail("max_iterations", static_cast<double>(max_iterations), ">= 1");
   if (!(max_range > 0.0)) fail("max_range", max_range, "> 0");
