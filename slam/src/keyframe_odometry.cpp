@@ -115,9 +115,9 @@ void KeyframeOdometry::rebuildLocalMap() {
   local_map_stale_ = false;
 }
 
-bool KeyframeOdometry::refine(ScanMatch& m, const std::vector<Eigen::Vector2d>& points) {
+bool KeyframeOdometry::refine(ScanMatch& m, const std::vector<Eigen::Vector2d>& points, const Pose2& prior) {
   if (local_map_stale_) rebuildLocalMap();
-  const Refinement r = refineScan(local_map_, points, m.pose, config_.refinement);
+  const Refinement r = refineScan(local_map_, points, m.pose, prior, config_.refinement);
   if (!r.converged) return false;
   m.pose = r.pose;
   m.covariance = r.covariance;
@@ -159,7 +159,7 @@ bool KeyframeOdometry::add(const ScanFrame& frame) {
     const double dt = frame.timestamp - scans_.back().timestamp;
     const Pose2 velocity = dt > 0.0 ? Pose2(between(previous, now) / dt) : Pose2(Pose2::Zero());
     points = deskewedPoints(frame.scan, velocity, config_.timing, config_.refinement.max_range);
-    refined = m.converged && refine(m, points);
+    refined = m.converged && refine(m, points, guess);
     if (refined) ++refined_;
   }
   // The odometry since the keyframe, where both scans have it.

@@ -82,14 +82,14 @@ std::vector<std::pair<std::size_t, Eigen::Matrix3d>> LoopClosureDetector::candid
 }
 
 bool LoopClosureDetector::refine(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to,
-                                 ScanMatch& m) {
+                                 const Pose2& guess, ScanMatch& m) {
   const std::size_t half = config_.refinement_keyframes / 2;
   const std::size_t first = from > half ? from - half : 0;
   const std::size_t last = std::min(first + config_.refinement_keyframes, to);  // keyframes before `to` only
   local_map_.clear();
   for (std::size_t j = first; j < last; ++j)
     local_map_.insert(keyframes[j].points, between(keyframes[from].pose, keyframes[j].pose));
-  const Refinement r = refineScan(local_map_, keyframes[to].points, m.pose, config_.refinement);
+  const Refinement r = refineScan(local_map_, keyframes[to].points, m.pose, guess, config_.refinement);
   if (!r.converged) return false;
   m.pose = r.pose;
   m.covariance = r.covariance;
@@ -144,7 +144,7 @@ bool LoopClosureDetector::verify(const std::vector<Keyframe>& keyframes, std::si
       rejected = &stats_.inconsistent;
       continue;
     }
-    if (config_.refinement_keyframes > 0 && !current.points.empty() && refine(keyframes, from, to, m)) {
+    if (config_.refinement_keyframes > 0 && !current.points.empty() && refine(keyframes, from, to, guess, m)) {
       ++stats_.refined;
       match_covariance = m.covariance + Eigen::Vector3d(t * t, t * t, r * r).asDiagonal().toDenseMatrix();
     }

@@ -151,5 +151,13 @@ Refinement refineScan(const LocalMap& map, const std::vector<Eigen::Vector2d>& p
   return out;
 }
 
+Refinement refineScan(const LocalMap& map, const std::vector<Eigen::Vector2d>& points, const Pose2& start,
+                      const Pose2& prior, const RefinementConfig& config) {
+  Refinement r = refineScan(map, points, start, config);
+  if (!r.converged || r.degenerate_directions == 0) return r;
+  Refinement from_prior = refineScan(map, points, prior, config);
+  return from_prior.converged ? from_prior : r;
+}
+
 }  // namespace slam
 }  // namespace polarscan

@@ -122,6 +122,14 @@ TEST(ScanRefinement, ACorridorKeepsItsStartAlongTheAxis) {
   EXPECT_NEAR(r.pose.x(), 0.2, 1e-3) << "kept along the corridor";
   EXPECT_NEAR(r.pose.y(), 0.03, 2e-3) << "corrected across it";
   EXPECT_NEAR(r.pose.z(), 0.0, 1e-3);
+
+  // With a motion prior, the degenerate direction takes the prior's value: a match that slid 0.2 m along
+  // the corridor comes back to the prior's place along it.
+  const Pose2 prior(0.01, 0.0, 0.0);
+  const Refinement with_prior = refineScan(map, scan, start, prior);
+  ASSERT_TRUE(with_prior.converged) << with_prior.message;
+  EXPECT_NEAR(with_prior.pose.x(), 0.01, 1e-3) << "the prior's place along the corridor";
+  EXPECT_NEAR(with_prior.pose.y(), 0.03, 2e-3);
 }
 
 TEST(ScanDeskew, AnInterlacedScanTakenWhileTurningAlignsOnceDeskewed) {

@@ -21,9 +21,10 @@ const test::SimulatedRun& run() {
   return r;
 }
 
-Slam runSlam(bool closures) {
+Slam runSlam(bool closures, std::size_t refinement_keyframes = OdometryConfig().refinement_keyframes) {
   SlamConfig config;
   config.loop_closures = closures;
+  config.odometry.refinement_keyframes = refinement_keyframes;
   Slam slam(config);
   slam.setOrigin(run().truth.front());
   for (const auto& f : run().frames) slam.add(f);
@@ -79,6 +80,21 @@ TEST(SlamLoop, OdometryBeatsWheelOdometryAndClosuresBeatOdometry) {
   EXPECT_LT(closed, psm);
   EXPECT_EQ(slam.odometry().failedMatches(), 0u);
   EXPECT_GT(mapAgreement(slam.keyframes()), 0.95);
+}
+
+TEST(SlamLoop, RefinementAgainstTheLocalMapHalvesTheOdometryDrift) {
+  // Measured (seeds 7, 8, 9): PSM alone 7.9, 8.2, 7.0 cm, refined 3.3, 3.1, 3.6 cm; SLAM 1.2, 1.3, 0.65 cm
+  // against 0.41, 0.57, 0.48 cm.
+  const Slam psm = runSlam(false, 0), refined = runSlam(false);
+  const double alone = absoluteTrajectoryError(psm.trajectory(), run().truth).rmse;
+  const double better = absoluteTrajectoryError(refined.trajectory(), run().truth).rmse;
+  EXPECT_EQ(psm.odometry().refinedMatches(), 0u);
+  EXPECT_GT(refined.odometry().refinedMatches(), 0.95 * static_cast<double>(run().frames.size()));
+  EXPECT_LT(better, 0.6 * alone);
+  const double closed_alone = absoluteTrajectoryError(runSlam(true, 0).trajectory(), run().truth).rmse;
+  const double closed = absoluteTrajectoryError(runSlam(true).trajectory(), run().truth).rmse;
+  EXPECT_LT(closed, closed_alone);
+  for (const Pose2& p : refined.trajectory()) ASSERT_TRUE(p.allFinite());
 }
 
 TEST(SlamLoop, WrongClosuresKeepMapAndTrajectoryBounded) {

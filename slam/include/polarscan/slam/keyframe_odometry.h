@@ -155,9 +155,9 @@ class KeyframeOdometry {
   /** \brief Fuses the match `m` (in place) with the odometry motion since the keyframe; true when fused. */
   bool fuse(ScanMatch& m, const Pose2& odometry_motion) const;
   Eigen::Matrix3d edgeCovariance(const Eigen::Matrix3d& match) const;
-  /** \brief Refines the converged match `m` (in place) of scan `points` against the local map; true when
-    * the refinement converged. */
-  bool refine(ScanMatch& m, const std::vector<Eigen::Vector2d>& points);
+  /** \brief Refines the converged match `m` (in place) of scan `points` against the local map, from the
+    * motion `prior` where the map leaves a direction degenerate; true when the refinement converged. */
+  bool refine(ScanMatch& m, const std::vector<Eigen::Vector2d>& points, const Pose2& prior);
   /** \brief Rebuilds the local map around the current keyframe from the keyframes' current poses. */
   void rebuildLocalMap();
 

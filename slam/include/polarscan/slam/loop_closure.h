@@ -117,9 +117,10 @@ class LoopClosureDetector {
  private:
   bool verify(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to,
               const Eigen::Matrix3d& accumulated, LoopClosure& closure);
-  /** \brief Refines the closure's match `m` of keyframe `to` against the local map around `from`; true
-    * when the refinement converged (then `m` holds it). */
-  bool refine(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to, ScanMatch& m);
+  /** \brief Refines the closure's match `m` of keyframe `to` against the local map around `from` (from the
+    * graph's `guess` along degenerate directions); true when the refinement converged (then `m` holds it). */
+  bool refine(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to, const Pose2& guess,
+              ScanMatch& m);
 
   LoopClosureConfig config_;
   ScanMatcher matcher_;

@@ -70,5 +70,12 @@ struct Refinement {
 Refinement refineScan(const LocalMap& map, const std::vector<Eigen::Vector2d>& points, const Pose2& start,
                       const RefinementConfig& config = RefinementConfig());
 
+/** \brief refineScan() from `start` (PSM's match); where the map leaves a direction degenerate, once more
+  * from `prior` (the motion prior, or a pose graph's estimate), which that second result keeps along it when
+  * it converges: along a corridor's axis the scans say nothing and PSM's match may have slid (on the
+  * simulated loop of test/slam, by up to 29 cm). */
+Refinement refineScan(const LocalMap& map, const std::vector<Eigen::Vector2d>& points, const Pose2& start,
+                      const Pose2& prior, const RefinementConfig& config = RefinementConfig());
+
 }  // namespace slam
 }  // namespace polarscan
