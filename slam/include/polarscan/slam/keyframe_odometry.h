@@ -10,8 +10,8 @@
 #include <polarscan/slam/pose2.h>
 #include <polarscan/slam/scan_deskew.h>
 #include <polarscan/slam/scan_frame.h>
-#include <polarscan/slam/scan_refinement.h>
 #include <polarscan/slam/scan_matcher.h>
+#include <polarscan/slam/scan_refinement.h>
 
 namespace polarscan {
 namespace slam {
@@ -113,6 +113,8 @@ struct TrackedScan {
   * from both where they disagree, keeping the match with the smaller residual); a
   * scan farther than keyframe_distance or keyframe_angle from the keyframe, becomes
   * the next keyframe (a scan whose match failed keeps the prior and the keyframe), linked to the previous by a PoseConstraint carrying PSM's covariance.
+  * Each converged match is first refined against a LocalMap of the last refinement_keyframes keyframes
+  * (refineScan(), the returns deskewed by `timing`); the refined pose and covariance replace PSM's.
   *
   * The first scan is at `origin` (the origin unless set: e.g. the log's first pose). Keyframe poses may be
   * corrected from outside (setKeyframePoses, after a pose graph optimisation); tracking continues from them.
