@@ -7,7 +7,7 @@ polarscan_add_library(io
 # polarscan::io_rosbag: sensor_msgs/LaserScan from ROS 1 bags (Debian's rosbag_storage, sensor_msgs).
 # ROS headers stay private: users of rosbag_scans.h need none of them.
 if(POLARSCAN_WITH_ROSBAG)
-  polarscan_add_library(io_rosbag SOURCES src/rosbag_scans.cpp DEPENDS polarscan::io)
+  polarscan_add_library(io_rosbag SOURCES src/rosbag_scans.cpp src/bag_record_layout.cpp DEPENDS polarscan::io)
   target_include_directories(polarscan_io_rosbag SYSTEM PRIVATE
     /usr/include/pluginlib /usr/include/class_loader /usr/include/rcpputils /usr/include/rcutils
     /usr/include/ament_index_cpp)

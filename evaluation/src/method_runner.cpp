@@ -7,13 +7,14 @@
 #include <limits>
 
 #include <pcl/registration/icp.h>
-#include <pcl/registration/ndt_2d.h>
 #include <pcl/registration/transformation_estimation_2D.h>
 
 #include <polarscan/common/planar_pose.h>
 #include <polarscan/filters/scan_restoration.h>
 #include <polarscan/registration/polar_scan_matching.h>
 #include <polarscan/robust/robust_scan_matching.h>
+
+#include "guarded_ndt_2d.h"
 
 namespace polarscan {
 namespace evaluation {
@@ -56,7 +57,7 @@ Registration::Ptr makeIcp(const IcpConfig& config, bool planar) {
 }
 
 Registration::Ptr makeNdt2d(const Ndt2dConfig& config) {
-  auto ndt = std::make_shared<pcl::NormalDistributionsTransform2D<Point, Point>>();
+  auto ndt = std::make_shared<GuardedNdt2d<Point>>(kMaxMatchRange);
   ndt->setGridCentre(Eigen::Vector2f::Zero());
   ndt->setGridStep(Eigen::Vector2f::Constant(static_cast<float>(config.grid_step)));
   ndt->setGridExtent(Eigen::Vector2f::Constant(static_cast<float>(config.grid_extent)));
@@ -206,6 +207,8 @@ MatchOutcome MethodRunner::match(const ScanCloud& reference, const ScanCloud& cu
     } else if (const auto* psm = dynamic_cast<const PolarScanMatching<Point, Point>*>(&matcher)) {
       if (!outcome.converged) outcome.reason = psm->getFailureMessage();
       outcome.covariance = psm->getCovariance();
+    } else if (const auto* ndt = dynamic_cast<const GuardedNdt2d<Point>*>(&matcher)) {
+      if (!outcome.converged) outcome.reason = ndt->getFailureMessage();
     }
     if (!outcome.converged && outcome.reason.empty()) outcome.reason = matcher.getClassName() + " did not converge";
   } catch (const std::exception& e) {

@@ -1,11 +1,12 @@
 #include <polarscan/io/rosbag_scans.h>
 
 #include <algorithm>
-#include <fstream>
 
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/LaserScan.h>
+
+#include "bag_record_layout.h"
 
 namespace polarscan {
 namespace io {
@@ -14,7 +15,7 @@ namespace {
 const char kLaserScanType[] = "sensor_msgs/LaserScan";
 
 void openBag(rosbag::Bag& bag, const std::string& path) {
-  if (!std::ifstream(path)) throw FormatError(path, 0, "cannot open file");
+  requireBagRecordLayout(path);  // rosbag_storage trusts the sizes it reads
   try {
     bag.open(path, rosbag::bagmode::Read);
   } catch (const rosbag::BagException& e) {

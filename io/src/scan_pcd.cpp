@@ -81,6 +81,30 @@ void requireNumericBody(std::istream& in, const std::string& path, std::size_t f
   }
 }
 
+/** \brief PCL's header loop does not stop at DATA: it reads on, skipping blank and comment lines, and takes
+  * every later line that starts with a header keyword (as a prefix, after trimming) as header too, until
+  * the first line that does not. A body that repeats header lines after DATA (a fuzz finding: a second
+  * `COUNT [1 1 2` set PCL's field offsets from a failed read, and its reader then read far out of its
+  * buffer) is therefore refused here. `in` is just after the DATA line and is left there. */
+void requireNoHeaderAfterData(std::istream& in, const std::string& path, std::size_t first_line) {
+  static const char* const kPclKeywords[] = {"VERSION", "FIELDS", "COLUMNS", "SIZE",   "TYPE", "COUNT",
+                                             "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+  const std::streampos body = in.tellg();
+  std::string text;
+  for (std::size_t line = first_line; std::getline(in, text); ++line) {
+    std::istringstream tokens(text);  // PCL's line type: the first word, whitespace as std::isspace says
+    std::string first;
+    if (!(tokens >> first) || first[0] == '#') continue;
+    for (const char* keyword : kPclKeywords)
+      if (first.rfind(keyword, 0) == 0)
+        throw FormatError(path, line, "not a readable PCD file: a header line ('" + first + "') after DATA, "
+                                      "which PCL's reader would take as header (corrupt file?)");
+    break;
+  }
+  in.clear();
+  in.seekg(body);
+}
+
 /** \brief Bytes of one point: the sum of SIZE x COUNT over the fields. */
 double pointSize(const std::vector<std::string>& sizes, const std::vector<std::string>& counts) {
   double bytes = 0.0;
@@ -178,6 +202,7 @@ std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
     }
     if (key == "DATA") {  // end of the header
       data = words(text.substr(start + key.size()));
+      requireNoHeaderAfterData(in, path, line + 1);
       break;
     }
   }

@@ -131,6 +131,21 @@ TEST(MethodRunner, NonFiniteGuessFailsWithoutNaNPose) {
   }
 }
 
+TEST(MethodRunner, Ndt2dWhoseEstimateTurnsNaNFailsWithItsReason) {
+  // Fuzz finding: NDT 2D's Newton step went NaN on a hostile pair, and PCL then cast the NaN grid cell of
+  // each transformed point to int (undefined behaviour). Five reference points on one spot, at coordinates
+  // float sums hold exactly, give a cell of exactly zero covariance, which PCL inverts as it is: the score
+  // of the current scan's pillar points in that cell, and the Newton step, are NaN.
+  ScanCloud reference = cast(room(), Pose2{});
+  for (std::size_t i = 100; i < 105; ++i) reference[i] = pcl::PointXYZ(2.5f, 0.5f, 0.0f);
+  const ScanCloud current = cast(room(), Pose2{0.05, 0.0, 0.0});
+  MethodRunner runner(parseMethod("ndt2d"));
+  const MatchOutcome out = runner.match(reference, current, Eigen::Vector3d::Zero());
+  EXPECT_FALSE(out.converged);
+  EXPECT_NE(out.reason.find("NDT 2D diverged"), std::string::npos) << out.reason;
+  EXPECT_TRUE(out.pose.allFinite()) << out.pose.transpose();
+}
+
 TEST(PoseMatrix, RoundTrip) {
   const Eigen::Vector3d pose(0.3, -1.2, 2.5);
   EXPECT_TRUE(planarPose(planarTransform(pose)).isApprox(pose, 1e-6));

@@ -1,4 +1,6 @@
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 #include <gtest/gtest.h>
 
@@ -64,5 +66,46 @@ TEST(RosbagScans, MissingOrInvalidFileIsAFormatError) {
     FAIL() << "expected FormatError";
   } catch (const io::FormatError& e) {
     EXPECT_EQ(e.file(), junk.path());
+  }
+}
+
+TEST(RosbagScans, RecordSizesBeyondTheFileAreRejectedBeforeRosbagAllocatesThem) {
+  // Fuzz finding: a record header length of "E   " (538976325 bytes) in a 1 KB file made rosbag_storage
+  // allocate half a gigabyte on open (2 s under ASan, a timeout when the machine was loaded).
+  polarscan_io_test::TempFile bad(".bag");
+  bad.write("#ROSBAG V2.0\nE" + std::string(1010, ' '));
+  try {
+    io::RosbagScanReader reader(bad.path(), "/scan");
+    FAIL() << "expected FormatError";
+  } catch (const io::FormatError& e) {
+    EXPECT_EQ(e.file(), bad.path());
+    EXPECT_NE(std::string(e.what()).find("at byte 13, the record header states 538976325 bytes, only 1007 follow"),
+              std::string::npos)
+        << e.what();
+  }
+
+  const std::string bag = demoBag();
+  if (bag.empty()) POLARSCAN_REQUIRE_SHARED_FILE("../shared/data/leg_tracker_people/demo_stationary_simple_environment.bag");
+  std::ifstream in(bag, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Cut short (a download that stopped): the last record runs past the end.
+  bad.write(bytes.substr(0, bytes.size() - 100));
+  try {
+    io::RosbagScanReader reader(bad.path(), "/scan");
+    FAIL() << "expected FormatError";
+  } catch (const io::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("(corrupt or truncated bag)"), std::string::npos) << e.what();
+  }
+  // The bag header's index position moved by one byte: no record starts there.
+  const std::size_t field = bytes.find("index_pos=");
+  ASSERT_NE(field, std::string::npos);
+  std::string shifted = bytes;
+  ++shifted[field + 10];
+  bad.write(shifted);
+  try {
+    io::RosbagScanReader reader(bad.path(), "/scan");
+    FAIL() << "expected FormatError";
+  } catch (const io::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("is not the start of a record"), std::string::npos) << e.what();
   }
 }

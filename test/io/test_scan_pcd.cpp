@@ -1,4 +1,5 @@
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -283,6 +284,38 @@ TEST(ScanPCD, FieldOfCountZeroOrBadSizeIsRejectedBeforePclReadsPastItsBuffer) {
     FAIL() << "expected FormatError";
   } catch (const io::FormatError& e) {
     EXPECT_NE(std::string(e.what()).find("FIELDS has 5 names, SIZE 3"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ScanPCD, HeaderLinesAfterDataAreRejectedButABodyStartingWithANewlineIsRead) {
+  // Fuzz finding: PCL's header loop reads on after DATA and takes a later keyword line as header; a second
+  // "COUNT [1 1 2" there set its field offsets from a failed read, and its reader then crashed (SEGV).
+  const std::string header = "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+                             "WIDTH 16\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 16\nDATA binary\n";
+  std::string body(16 * 12, '\0');
+  // The first point's x, 0x3f80000a (1.0000012 m), begins with the byte '\n': PCL's loop sees an empty
+  // line there and reads on, but the body is still where the DATA line ends. That file is a valid scan.
+  const std::uint32_t first_x = 0x3f80000au;
+  std::memcpy(&body[0], &first_x, 4);
+  for (std::size_t i = 1; i < 16; ++i) {
+    const float xy[2] = {std::cos(0.2f * static_cast<float>(i)), std::sin(0.2f * static_cast<float>(i))};
+    std::memcpy(&body[12 * i], xy, sizeof xy);
+  }
+  TempFile good(".pcd"), bad(".pcd");
+  good.write(header + body);
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  io::loadScanPCD(good.path(), cloud);
+  ASSERT_EQ(cloud.size(), 16u);
+  EXPECT_FLOAT_EQ(cloud[0].x, 1.0000012f);
+
+  bad.write(header + "\n# a comment PCL skips\nCOUNT [1 1 2\n" + body);
+  try {
+    io::loadScanPCD(bad.path(), cloud);
+    FAIL() << "expected FormatError";
+  } catch (const io::FormatError& e) {
+    EXPECT_EQ(e.file(), bad.path());
+    EXPECT_EQ(e.line(), 14u);
+    EXPECT_NE(std::string(e.what()).find("a header line ('COUNT') after DATA"), std::string::npos) << e.what();
   }
 }
 

@@ -1,0 +1,181 @@
+#include "bag_record_layout.h"
+
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <set>
+#include <vector>
+
+#include <polarscan/io/format_error.h>
+
+namespace polarscan {
+namespace io {
+
+namespace {
+
+// Record kinds of the ROS bag format 2.0 (wiki.ros.org/Bags/Format/2.0): the header field "op".
+constexpr std::uint8_t kMessageData = 0x02, kBagHeader = 0x03, kIndexData = 0x04, kChunk = 0x05,
+                       kChunkInfo = 0x06, kConnection = 0x07;
+const char kVersionLine[] = "#ROSBAG V2.0\n";
+/** A record header holds a few short fields (op, conn, topic, time...): 16 MiB is far beyond any. */
+constexpr std::uint64_t kMaxHeaderBytes = 16u << 20;
+
+struct Record {
+  std::uint64_t offset = 0;       ///< first byte of the record (its header length)
+  std::uint8_t op = 0;
+  std::map<std::string, std::string> fields;
+  std::uint64_t data_offset = 0;  ///< first byte of the data
+  std::uint64_t data_length = 0;
+};
+
+class BagWalker {
+ public:
+  explicit BagWalker(const std::string& path) : path_(path), in_(path, std::ios::binary) {
+    if (!in_) throw FormatError(path, 0, "cannot open file");
+    in_.seekg(0, std::ios::end);
+    file_size_ = static_cast<std::uint64_t>(in_.tellg());
+  }
+
+  std::uint64_t fileSize() const { return file_size_; }
+
+  [[noreturn]] void fail(std::uint64_t offset, const std::string& what) const {
+    throw FormatError(path_, 0, "not a readable ROS 1 bag: at byte " + std::to_string(offset) + ", " + what);
+  }
+
+  std::string read(std::uint64_t at, std::uint64_t length) {
+    std::string bytes(length, '\0');
+    in_.clear();
+    in_.seekg(static_cast<std::streamoff>(at));
+    if (!in_.read(&bytes[0], static_cast<std::streamsize>(length))) fail(at, "the file ends inside a record");
+    return bytes;
+  }
+
+  std::uint32_t readLength(std::uint64_t at, std::uint64_t end, const char* what) {
+    if (end < at || end - at < 4) fail(at, std::string("the ") + what + " length lies past the end of its record");
+    std::uint32_t n = 0;
+    std::memcpy(&n, read(at, 4).data(), 4);  // little endian, as the format says and x86 stores
+    if (n > end - at - 4)
+      fail(at, std::string("the ") + what + " states " + std::to_string(n) + " bytes, only " +
+                   std::to_string(end - at - 4) + " follow (corrupt or truncated bag)");
+    return n;
+  }
+
+  /** \brief The record at `at`, which must end by `end`. */
+  Record readRecord(std::uint64_t at, std::uint64_t end) {
+    Record r;
+    r.offset = at;
+    const std::uint32_t header_length = readLength(at, end, "record header");
+    if (header_length > kMaxHeaderBytes) fail(at, "a record header of " + std::to_string(header_length) + " bytes");
+    const std::string header = read(at + 4, header_length);
+    for (std::size_t pos = 0; pos < header.size();) {
+      std::uint32_t field_length = 0;
+      if (header.size() - pos < 4) fail(at + 4 + pos, "a header field length cut short");
+      std::memcpy(&field_length, header.data() + pos, 4);
+      pos += 4;
+      if (field_length > header.size() - pos)
+        fail(at + pos, "a header field of " + std::to_string(field_length) + " bytes in a header of " +
+                           std::to_string(header.size()));
+      const std::string field = header.substr(pos, field_length);
+      pos += field_length;
+      const std::size_t eq = field.find('=');
+      if (eq == std::string::npos) fail(at + pos - field_length, "a header field without '='");
+      r.fields[field.substr(0, eq)] = field.substr(eq + 1);
+    }
+    const auto op = r.fields.find("op");
+    if (op == r.fields.end() || op->second.size() != 1) fail(at, "a record without its one-byte 'op' field");
+    r.op = static_cast<std::uint8_t>(op->second[0]);
+    const std::uint64_t data_at = at + 4 + header_length;
+    r.data_length = readLength(data_at, end, "record data");
+    r.data_offset = data_at + 4;
+    return r;
+  }
+
+  /** \brief Every record of [begin, end), in order; they must fill it exactly. */
+  std::vector<Record> records(std::uint64_t begin, std::uint64_t end) {
+    std::vector<Record> out;
+    for (std::uint64_t at = begin; at < end;) {
+      out.push_back(readRecord(at, end));
+      at = out.back().data_offset + out.back().data_length;
+    }
+    return out;
+  }
+
+ private:
+  std::string path_;
+  std::ifstream in_;
+  std::uint64_t file_size_ = 0;
+};
+
+/** \brief A fixed-size little-endian integer field of `r`. */
+template <typename Unsigned>
+Unsigned field(const BagWalker& bag, const Record& r, const char* name) {
+  const auto f = r.fields.find(name);
+  if (f == r.fields.end() || f->second.size() != sizeof(Unsigned))
+    bag.fail(r.offset, "a record of op " + std::to_string(r.op) + " without its " + std::to_string(sizeof(Unsigned)) +
+                           "-byte '" + name + "' field");
+  Unsigned value = 0;
+  std::memcpy(&value, f->second.data(), sizeof(Unsigned));
+  return value;
+}
+
+}  // namespace
+
+void requireBagRecordLayout(const std::string& path) {
+  BagWalker bag(path);
+  const std::uint64_t version_length = sizeof(kVersionLine) - 1;
+  if (bag.fileSize() < version_length || bag.read(0, version_length) != kVersionLine)
+    throw FormatError(path, 0, "not a ROS 1 bag of format 2.0: it does not begin with '#ROSBAG V2.0'");
+
+  const std::vector<Record> records = bag.records(version_length, bag.fileSize());
+  if (records.empty() || records.front().op != kBagHeader) bag.fail(version_length, "the first record is no bag header");
+  std::map<std::uint64_t, std::uint8_t> op_at;  // record start -> its kind
+  for (const Record& r : records) op_at[r.offset] = r.op;
+
+  for (const Record& r : records) {
+    if (r.op == kChunk) {
+      const auto compression = r.fields.find("compression");
+      if (compression == r.fields.end()) bag.fail(r.offset, "a chunk without its 'compression' field");
+      const std::uint32_t size = field<std::uint32_t>(bag, r, "size");
+      if (compression->second == "none") {
+        if (size != r.data_length)
+          bag.fail(r.offset, "an uncompressed chunk states " + std::to_string(size) + " bytes and holds " +
+                                 std::to_string(r.data_length));
+        for (const Record& inner : bag.records(r.data_offset, r.data_offset + r.data_length))
+          if (inner.op != kMessageData && inner.op != kConnection)
+            bag.fail(inner.offset, "a record of op " + std::to_string(inner.op) + " inside a chunk");
+      } else if (size > kMaxBagChunkBytes) {
+        bag.fail(r.offset, "a chunk states " + std::to_string(size) + " bytes uncompressed, more than the " +
+                               std::to_string(kMaxBagChunkBytes) + " polarscan reads");
+      }
+    } else if (r.op == kIndexData) {
+      if (r.data_length != 12ull * field<std::uint32_t>(bag, r, "count"))
+        bag.fail(r.offset, "index data whose length is not 12 bytes per entry of its count");
+    } else if (r.op == kChunkInfo) {
+      if (r.data_length != 8ull * field<std::uint32_t>(bag, r, "count"))
+        bag.fail(r.offset, "chunk info whose length is not 8 bytes per connection of its count");
+      const std::uint64_t chunk_at = field<std::uint64_t>(bag, r, "chunk_pos");
+      const auto chunk = op_at.find(chunk_at);
+      if (chunk == op_at.end() || chunk->second != kChunk)
+        bag.fail(r.offset, "chunk info pointing at byte " + std::to_string(chunk_at) + ", where no chunk starts");
+    }
+  }
+
+  const Record& header = records.front();
+  const std::uint64_t index_at = field<std::uint64_t>(bag, header, "index_pos");
+  if (index_at == 0) return;  // an unindexed bag: rosbag says so itself
+  const auto index = op_at.find(index_at);
+  if (index == op_at.end()) bag.fail(header.offset, "the index position " + std::to_string(index_at) +
+                                                        " is not the start of a record");
+  std::uint64_t connections = 0, chunk_infos = 0;
+  for (auto it = index; it != op_at.end(); ++it) {
+    connections += it->second == kConnection;
+    chunk_infos += it->second == kChunkInfo;
+  }
+  if (connections < field<std::uint32_t>(bag, header, "conn_count") ||
+      chunk_infos < field<std::uint32_t>(bag, header, "chunk_count"))
+    bag.fail(header.offset, "the bag header counts more connections or chunks than its index holds");
+}
+
+}  // namespace io
+}  // namespace polarscan
