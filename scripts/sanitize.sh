@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CI's sanitizer stage (docs/reliability.md), after scripts/test.sh:
+# The sanitizer stage of the test suite (docs/reliability.md), run by scripts/test.sh after ctest:
 #  1. build-fuzz/: clang with AddressSanitizer + UndefinedBehaviorSanitizer (and libFuzzer coverage) on
 #     every library; the unit tests run there (not the package test, which rebuilds the project, nor the
 #     ICP-instantiating ones), then every fuzz harness over its seed corpus for FUZZ_SECONDS each
@@ -38,10 +38,13 @@ for t in "${unit_tests[@]}"; do
   echo "sanitize: $t"
   "$exe" --gtest_brief=1
 done
+echo "sanitize: unit tests under ASan+UBSan done at $(( $(date +%s) - start )) s"
 bash scripts/fuzz.sh "$fuzz_seconds" build-fuzz
+echo "sanitize: fuzz smoke done at $(( $(date +%s) - start )) s"
 
 start=$(date +%s)
 configure build-tsan -DPOLARSCAN_SANITIZERS=thread
 cmake --build build-tsan -j "$jobs" --target test_concurrent_matching
 echo "sanitize: TSan build took $(( $(date +%s) - start )) s"
 TSAN_OPTIONS="halt_on_error=1" build-tsan/test/robust/test_concurrent_matching
+echo "sanitize: all stages passed"
