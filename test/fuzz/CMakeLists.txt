@@ -26,13 +26,16 @@ polarscan_add_fuzzer(fuzz_robust_scan_matching SOURCES fuzz_robust_scan_matching
 polarscan_add_fuzzer(fuzz_method_runner SOURCES fuzz_method_runner.cpp DEPENDS polarscan::evaluation)
 
 if(TARGET polarscan::io_rosbag)
+  # Both use rosbag_storage directly: the seed writer, and the harness to keep rosbag's plugin loaded.
   polarscan_add_fuzzer(fuzz_rosbag_scans SOURCES fuzz_rosbag_scans.cpp DEPENDS polarscan::io_rosbag)
   # Seed bags written with rosbag's own writer at build time (into the build tree, not committed).
   add_executable(make_rosbag_seeds make_rosbag_seeds.cpp)
-  target_include_directories(make_rosbag_seeds SYSTEM PRIVATE
-    /usr/include/pluginlib /usr/include/class_loader /usr/include/rcpputils /usr/include/rcutils
-    /usr/include/ament_index_cpp)
-  target_link_libraries(make_rosbag_seeds PRIVATE rosbag_storage roscpp_serialization rostime cpp_common console_bridge)
+  foreach(target fuzz_rosbag_scans make_rosbag_seeds)
+    target_include_directories(${target} SYSTEM PRIVATE
+      /usr/include/pluginlib /usr/include/class_loader /usr/include/rcpputils /usr/include/rcutils
+      /usr/include/ament_index_cpp)
+    target_link_libraries(${target} PRIVATE rosbag_storage roscpp_serialization rostime cpp_common console_bridge)
+  endforeach()
   set(seed_dir ${CMAKE_CURRENT_BINARY_DIR}/corpus/rosbag_scans)
   add_custom_command(OUTPUT ${seed_dir}/three_scans.bag
                      COMMAND ${CMAKE_COMMAND} -E make_directory ${seed_dir}

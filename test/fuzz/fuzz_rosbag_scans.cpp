@@ -1,6 +1,7 @@
 // ROS 1 bags: the LaserScans of a topic stream out, or the bag is a FormatError naming the file; a message
 // that cannot be read is a FormatError too and the reader moves past it (polarscan eval skips it).
 #include <pcl/point_types.h>
+#include <rosbag/bag.h>
 
 #include <polarscan/io/laser_scan.h>
 #include <polarscan/io/rosbag_scans.h>
@@ -9,13 +10,17 @@
 
 using namespace polarscan;
 
+// Every rosbag::Bag loads rosbag's encryptor plugin through class_loader, and unloads it with the last Bag:
+// 120 ms per input. One Bag alive for the whole run keeps the library loaded (8 -> about 100 inputs/s).
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  static rosbag::Bag keeps_plugins_loaded;
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string& path = fuzz::writeInputFile(data, size, ".bag");
-  try {
-    io::laserScanTopics(path);
-  } catch (const io::FormatError& e) {
-    POLARSCAN_FUZZ_CHECK(e.file() == path, "the error names the file");
-  }
+  // One bag open per input (each costs 5-7 ms under ASan: rosbag's LZ4 stream buffers). laserScanTopics()
+  // is not called on its own: the reader lists the topics with the same code when "/scan" has no scans.
   try {
     io::RosbagScanReader reader(path, "/scan");
     const std::size_t messages = reader.size();
