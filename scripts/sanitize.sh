@@ -3,12 +3,12 @@
 #  1. build-fuzz/: clang with AddressSanitizer + UndefinedBehaviorSanitizer (and libFuzzer coverage) on
 #     every library; the unit tests run there (not the package test, which rebuilds the project, nor the
 #     ICP-instantiating ones), then every fuzz harness over its seed corpus for FUZZ_SECONDS each
-#     (default 20; scripts/fuzz.sh).
+#     (default 30; scripts/fuzz.sh).
 #  2. build-tsan/: clang with ThreadSanitizer; only the concurrency test (one matcher per thread).
 # Any sanitizer report fails the run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-fuzz_seconds="${FUZZ_SECONDS:-20}"
+fuzz_seconds="${FUZZ_SECONDS:-30}"
 jobs="$(nproc)"
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
