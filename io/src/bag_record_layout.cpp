@@ -132,25 +132,48 @@ void requireBagRecordLayout(const std::string& path) {
   std::map<std::uint64_t, std::uint8_t> op_at;  // record start -> its kind
   for (const Record& r : records) op_at[r.offset] = r.op;
 
+  // The chunk an index data record refers to is the last one before it: its stated size, and for an
+  // uncompressed chunk the offsets (within its data) where message records start.
+  std::uint64_t chunk_size = 0;
+  bool chunk_seen = false, chunk_uncompressed = false;
+  std::set<std::uint64_t> message_offsets;
   for (const Record& r : records) {
     if (r.op == kChunk) {
       const auto compression = r.fields.find("compression");
       if (compression == r.fields.end()) bag.fail(r.offset, "a chunk without its 'compression' field");
       const std::uint32_t size = field<std::uint32_t>(bag, r, "size");
-      if (compression->second == "none") {
+      chunk_seen = true;
+      chunk_size = size;
+      chunk_uncompressed = compression->second == "none";
+      message_offsets.clear();
+      if (chunk_uncompressed) {
         if (size != r.data_length)
           bag.fail(r.offset, "an uncompressed chunk states " + std::to_string(size) + " bytes and holds " +
                                  std::to_string(r.data_length));
-        for (const Record& inner : bag.records(r.data_offset, r.data_offset + r.data_length))
+        for (const Record& inner : bag.records(r.data_offset, r.data_offset + r.data_length)) {
           if (inner.op != kMessageData && inner.op != kConnection)
             bag.fail(inner.offset, "a record of op " + std::to_string(inner.op) + " inside a chunk");
+          if (inner.op == kMessageData) message_offsets.insert(inner.offset - r.data_offset);
+        }
       } else if (size > kMaxBagChunkBytes) {
         bag.fail(r.offset, "a chunk states " + std::to_string(size) + " bytes uncompressed, more than the " +
                                std::to_string(kMaxBagChunkBytes) + " polarscan reads");
       }
     } else if (r.op == kIndexData) {
-      if (r.data_length != 12ull * field<std::uint32_t>(bag, r, "count"))
+      // rosbag reads each message where its index entry (time, then offset in the chunk) says, unchecked
+      // (a fuzz finding: an entry past its chunk made rosbag read far outside its buffer, SEGV).
+      const std::uint32_t count = field<std::uint32_t>(bag, r, "count");
+      if (r.data_length != 12ull * count)
         bag.fail(r.offset, "index data whose length is not 12 bytes per entry of its count");
+      if (!chunk_seen) bag.fail(r.offset, "index data before any chunk");
+      const std::string entries = bag.read(r.data_offset, r.data_length);
+      for (std::uint32_t k = 0; k < count; ++k) {
+        std::uint32_t offset = 0;
+        std::memcpy(&offset, entries.data() + 12 * k + 8, 4);
+        if (offset >= chunk_size || (chunk_uncompressed && !message_offsets.count(offset)))
+          bag.fail(r.data_offset + 12 * k, "an index entry pointing at byte " + std::to_string(offset) +
+                                               " of its chunk, where no message starts");
+      }
     } else if (r.op == kChunkInfo) {
       if (r.data_length != 8ull * field<std::uint32_t>(bag, r, "count"))
         bag.fail(r.offset, "chunk info whose length is not 8 bytes per connection of its count");

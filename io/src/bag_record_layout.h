@@ -21,7 +21,9 @@ constexpr unsigned long long kMaxBagChunkBytes = 256ull << 20;
   * least as many connection and chunk-info records after the index position as the bag header counts;
   * an uncompressed ("none") chunk's stated size equal to its data, and, inside it, every record within
   * the chunk; a compressed chunk's stated size at most kMaxBagChunkBytes; index and chunk-info data of
-  * the length their counts say. The records inside a compressed chunk are left to rosbag.
+  * the length their counts say; every index entry pointing inside the chunk before it, and for an
+  * uncompressed chunk at the start of one of its message records. The records inside a compressed chunk
+  * are left to rosbag (checking them would mean decompressing every chunk twice).
   * \throws FormatError naming `path` and the byte offset of the first violation. */
 void requireBagRecordLayout(const std::string& path);
 

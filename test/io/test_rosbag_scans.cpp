@@ -109,3 +109,19 @@ TEST(RosbagScans, RecordSizesBeyondTheFileAreRejectedBeforeRosbagAllocatesThem) 
     EXPECT_NE(std::string(e.what()).find("is not the start of a record"), std::string::npos) << e.what();
   }
 }
+
+TEST(RosbagScans, IndexEntriesMustPointAtAMessageOfTheirChunk) {
+  // Fuzz finding (its input is in the fuzz seed corpus): an index entry's offset past its chunk made
+  // rosbag_storage read the message header far outside its buffer (SEGV in Bag::readHeaderFromBuffer).
+  const std::string finding =
+      std::string(POLARSCAN_DATA_DIR) + "/../test/fuzz/corpus/rosbag_scans/finding-index-entry-past-chunk";
+  ASSERT_TRUE(std::ifstream(finding).good()) << finding;
+  try {
+    io::RosbagScanReader reader(finding, "/scan");
+    FAIL() << "expected FormatError";
+  } catch (const io::FormatError& e) {
+    EXPECT_EQ(e.file(), finding);
+    EXPECT_NE(std::string(e.what()).find("an index entry pointing at byte"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("where no message starts"), std::string::npos) << e.what();
+  }
+}
