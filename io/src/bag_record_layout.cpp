@@ -61,27 +61,35 @@ class BagWalker {
     return n;
   }
 
+  /** \brief The `name=value` fields of a header-format block (a record header, or a connection record's
+    * data, which rosbag parses the same way), each a 4-byte length then its bytes; `at` is its place in the
+    * file. ROS's header parser checks no length against the block (a fuzz finding: ASan overflow). */
+  std::map<std::string, std::string> fields(std::uint64_t at, const std::string& block) const {
+    std::map<std::string, std::string> out;
+    for (std::size_t pos = 0; pos < block.size();) {
+      std::uint32_t field_length = 0;
+      if (block.size() - pos < 4) fail(at + pos, "a header field length cut short");
+      std::memcpy(&field_length, block.data() + pos, 4);
+      pos += 4;
+      if (field_length > block.size() - pos)
+        fail(at + pos, "a header field of " + std::to_string(field_length) + " bytes in a block of " +
+                           std::to_string(block.size()));
+      const std::string field = block.substr(pos, field_length);
+      pos += field_length;
+      const std::size_t eq = field.find('=');
+      if (eq == std::string::npos) fail(at + pos - field_length, "a header field without '='");
+      out[field.substr(0, eq)] = field.substr(eq + 1);
+    }
+    return out;
+  }
+
   /** \brief The record at `at`, which must end by `end`. */
   Record readRecord(std::uint64_t at, std::uint64_t end) {
     Record r;
     r.offset = at;
     const std::uint32_t header_length = readLength(at, end, "record header");
     if (header_length > kMaxHeaderBytes) fail(at, "a record header of " + std::to_string(header_length) + " bytes");
-    const std::string header = read(at + 4, header_length);
-    for (std::size_t pos = 0; pos < header.size();) {
-      std::uint32_t field_length = 0;
-      if (header.size() - pos < 4) fail(at + 4 + pos, "a header field length cut short");
-      std::memcpy(&field_length, header.data() + pos, 4);
-      pos += 4;
-      if (field_length > header.size() - pos)
-        fail(at + pos, "a header field of " + std::to_string(field_length) + " bytes in a header of " +
-                           std::to_string(header.size()));
-      const std::string field = header.substr(pos, field_length);
-      pos += field_length;
-      const std::size_t eq = field.find('=');
-      if (eq == std::string::npos) fail(at + pos - field_length, "a header field without '='");
-      r.fields[field.substr(0, eq)] = field.substr(eq + 1);
-    }
+    r.fields = fields(at + 4, read(at + 4, header_length));
     const auto op = r.fields.find("op");
     if (op == r.fields.end() || op->second.size() != 1) fail(at, "a record without its one-byte 'op' field");
     r.op = static_cast<std::uint8_t>(op->second[0]);
@@ -131,6 +139,9 @@ void requireBagRecordLayout(const std::string& path) {
   if (records.empty() || records.front().op != kBagHeader) bag.fail(version_length, "the first record is no bag header");
   std::map<std::uint64_t, std::uint8_t> op_at;  // record start -> its kind
   for (const Record& r : records) op_at[r.offset] = r.op;
+  const auto requireConnectionData = [&bag](const Record& r) {
+    if (r.op == kConnection) bag.fields(r.data_offset, bag.read(r.data_offset, r.data_length));
+  };
 
   // The chunk an index data record refers to is the last one before it: its stated size, and for an
   // uncompressed chunk the offsets (within its data) where message records start.
@@ -138,6 +149,7 @@ void requireBagRecordLayout(const std::string& path) {
   bool chunk_seen = false, chunk_uncompressed = false;
   std::set<std::uint64_t> message_offsets;
   for (const Record& r : records) {
+    requireConnectionData(r);
     if (r.op == kChunk) {
       const auto compression = r.fields.find("compression");
       if (compression == r.fields.end()) bag.fail(r.offset, "a chunk without its 'compression' field");
@@ -154,6 +166,7 @@ void requireBagRecordLayout(const std::string& path) {
           if (inner.op != kMessageData && inner.op != kConnection)
             bag.fail(inner.offset, "a record of op " + std::to_string(inner.op) + " inside a chunk");
           if (inner.op == kMessageData) message_offsets.insert(inner.offset - r.data_offset);
+          requireConnectionData(inner);
         }
       } else if (size > kMaxBagChunkBytes) {
         bag.fail(r.offset, "a chunk states " + std::to_string(size) + " bytes uncompressed, more than the " +

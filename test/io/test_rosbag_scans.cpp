@@ -1,6 +1,7 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -110,18 +111,24 @@ TEST(RosbagScans, RecordSizesBeyondTheFileAreRejectedBeforeRosbagAllocatesThem) 
   }
 }
 
-TEST(RosbagScans, IndexEntriesMustPointAtAMessageOfTheirChunk) {
-  // Fuzz finding (its input is in the fuzz seed corpus): an index entry's offset past its chunk made
-  // rosbag_storage read the message header far outside its buffer (SEGV in Bag::readHeaderFromBuffer).
-  const std::string finding =
-      std::string(POLARSCAN_DATA_DIR) + "/../test/fuzz/corpus/rosbag_scans/finding-index-entry-past-chunk";
-  ASSERT_TRUE(std::ifstream(finding).good()) << finding;
-  try {
-    io::RosbagScanReader reader(finding, "/scan");
-    FAIL() << "expected FormatError";
-  } catch (const io::FormatError& e) {
-    EXPECT_EQ(e.file(), finding);
-    EXPECT_NE(std::string(e.what()).find("an index entry pointing at byte"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("where no message starts"), std::string::npos) << e.what();
+TEST(RosbagScans, FuzzFindingsInsideRosbagAreRefusedWithTheirPlace) {
+  // Fuzz findings (their inputs are in the fuzz seed corpus), each a read outside its buffer inside
+  // rosbag_storage: an index entry's offset past its chunk (SEGV in Bag::readHeaderFromBuffer), and a field
+  // length in a connection record's data, which rosbag parses as a header unchecked (heap-buffer-overflow in
+  // ros::Header::parse).
+  const std::string corpus = std::string(POLARSCAN_DATA_DIR) + "/../test/fuzz/corpus/rosbag_scans/";
+  const std::pair<const char*, const char*> findings[] = {
+      {"finding-index-entry-past-chunk", "of its chunk, where no message starts"},
+      {"finding-connection-data-field-length", "at byte 7759, a header field of 395408 bytes in a block of 2269"}};
+  for (const auto& [name, expected] : findings) {
+    const std::string finding = corpus + name;
+    ASSERT_TRUE(std::ifstream(finding).good()) << finding;
+    try {
+      io::RosbagScanReader reader(finding, "/scan");
+      ADD_FAILURE() << name << ": expected FormatError";
+    } catch (const io::FormatError& e) {
+      EXPECT_EQ(e.file(), finding);
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
   }
 }
