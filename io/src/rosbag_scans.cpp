@@ -1,6 +1,8 @@
 #include <polarscan/io/rosbag_scans.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
@@ -21,6 +23,33 @@ void openBag(rosbag::Bag& bag, const std::string& path) {
   } catch (const rosbag::BagException& e) {
     throw FormatError(path, 0, std::string("not a readable ROS 1 bag (") + e.what() + ")");
   }
+}
+
+/** \brief Checks the serialised sensor_msgs/LaserScan in `bytes` against its own length before ROS
+  * deserialises it: ROS sizes each float array from its stated count before checking the bytes are there (a
+  * fuzz finding: a count of 10^9 ranges in a 2 KB message allocated and cleared 4 GB, a timeout).
+  * \return what is wrong, empty when the layout holds. */
+std::string laserScanLayoutError(const std::vector<std::uint8_t>& bytes) {
+  std::size_t at = 0;
+  const auto count = [&](std::size_t element_size) -> bool {  // a u32 count, then that many elements
+    std::uint32_t n = 0;
+    if (bytes.size() - at < 4) return false;
+    std::memcpy(&n, bytes.data() + at, 4);
+    at += 4;
+    if ((bytes.size() - at) / element_size < n) return false;
+    at += static_cast<std::size_t>(n) * element_size;
+    return true;
+  };
+  constexpr std::size_t kSeqAndStamp = 12, kSevenFloats = 28;
+  if (bytes.size() < kSeqAndStamp) return "a LaserScan message of " + std::to_string(bytes.size()) + " bytes";
+  at = kSeqAndStamp;
+  if (!count(1)) return "a LaserScan frame_id longer than its message";
+  if (bytes.size() - at < kSevenFloats) return "a LaserScan message cut short before its ranges";
+  at += kSevenFloats;
+  if (!count(4)) return "a LaserScan stating more ranges than its message holds";
+  if (!count(4)) return "a LaserScan stating more intensities than its message holds";
+  return at == bytes.size() ? std::string() : "a LaserScan message with " + std::to_string(bytes.size() - at) +
+                                                  " bytes after its intensities";
 }
 
 std::vector<std::string> scanTopics(const rosbag::Bag& bag) {
@@ -71,7 +100,20 @@ bool RosbagScanReader::next(LaserScan& scan) {
   std::string error;
   try {
     topic = d.it->getTopic();
-    msg = d.it->instantiate<sensor_msgs::LaserScan>();
+    if (d.it->size() > kMaxBagChunkBytes) {  // a message lies in one chunk
+      error = "a message of " + std::to_string(d.it->size()) + " bytes, more than a chunk may hold";
+    } else if (d.it->getMD5Sum() == ros::message_traits::MD5Sum<sensor_msgs::LaserScan>::value()) {
+      std::vector<std::uint8_t> bytes(d.it->size());
+      ros::serialization::OStream out(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
+      d.it->write(out);
+      error = laserScanLayoutError(bytes);
+      if (error.empty()) {
+        auto scan_msg = boost::make_shared<sensor_msgs::LaserScan>();
+        ros::serialization::IStream in(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
+        ros::serialization::deserialize(in, *scan_msg);
+        msg = scan_msg;
+      }
+    }
   } catch (const std::exception& e) {
     error = std::string("cannot read LaserScan message (") + e.what() + ")";
   }

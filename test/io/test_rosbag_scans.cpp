@@ -115,16 +115,21 @@ TEST(RosbagScans, FuzzFindingsInsideRosbagAreRefusedWithTheirPlace) {
   // Fuzz findings (their inputs are in the fuzz seed corpus), each a read outside its buffer inside
   // rosbag_storage: an index entry's offset past its chunk (SEGV in Bag::readHeaderFromBuffer), and a field
   // length in a connection record's data, which rosbag parses as a header unchecked (heap-buffer-overflow in
-  // ros::Header::parse).
+  // ros::Header::parse); and, read by next(), a LaserScan whose ranges count (10^9) ROS allocates before it
+  // checks the bytes are there (4 GB cleared: a timeout).
   const std::string corpus = std::string(POLARSCAN_DATA_DIR) + "/../test/fuzz/corpus/rosbag_scans/";
   const std::pair<const char*, const char*> findings[] = {
       {"finding-index-entry-past-chunk", "of its chunk, where no message starts"},
-      {"finding-connection-data-field-length", "at byte 7759, a header field of 395408 bytes in a block of 2269"}};
+      {"finding-connection-data-field-length", "at byte 7759, a header field of 395408 bytes in a block of 2269"},
+      {"finding-laserscan-range-count", "a LaserScan stating more ranges than its message holds"}};
   for (const auto& [name, expected] : findings) {
     const std::string finding = corpus + name;
     ASSERT_TRUE(std::ifstream(finding).good()) << finding;
     try {
       io::RosbagScanReader reader(finding, "/scan");
+      io::LaserScan scan;
+      while (reader.next(scan)) {
+      }
       ADD_FAILURE() << name << ": expected FormatError";
     } catch (const io::FormatError& e) {
       EXPECT_EQ(e.file(), finding);

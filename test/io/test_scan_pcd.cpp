@@ -319,6 +319,23 @@ TEST(ScanPCD, HeaderLinesAfterDataAreRejectedButABodyStartingWithANewlineIsRead)
   }
 }
 
+TEST(ScanPCD, DustReturnInADroppedBeamCloudIsANoReturnOnItsBeam) {
+  // Fuzz finding: a point 5 mm from the sensor, in a cloud with fewer points than beams, was counted as a
+  // return when the points were put back on their beams, but not by the scan model (closer than min_range):
+  // every later point went one beam too far, and the last past the end (ASan heap-buffer-overflow).
+  TempFile file(".pcd");
+  file.write("# .PCD v0.7\n# polarscan angle_min=0 angle_increment=0.5 beams=4\nVERSION 0.7\nFIELDS x y z\n"
+             "SIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 3\n"
+             "DATA ascii\n0.005 0 0\n0.87758 0.47943 0\n0.54030 0.84147 0\n");
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  EXPECT_EQ(io::loadScanPCD(file.path(), cloud).beam_count, 4u);
+  ASSERT_EQ(cloud.size(), 4u);
+  EXPECT_TRUE(std::isnan(cloud[0].x));  // the dust: no return
+  EXPECT_FLOAT_EQ(cloud[1].x, 0.87758f);
+  EXPECT_FLOAT_EQ(cloud[2].x, 0.54030f);
+  EXPECT_TRUE(std::isnan(cloud[3].x));
+}
+
 TEST(ScanPCD, HugeScansAreRejectedBeforePclAllocatesThem) {
   // A header claiming two billion points would make PCL's reader allocate 24 GB before reading a byte.
   TempFile huge(".pcd");

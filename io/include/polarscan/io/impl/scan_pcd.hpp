@@ -30,8 +30,11 @@ template <typename PointT>
 void placeOnBeams(const pcl::PointCloud<PointT>& cloud, const ScanGeometry& geometry, pcl::PointCloud<PointT>& out) {
   ScanCloudOptions options;
   options.min_valid_points = 0;
-  // toPolarScan validates the bearings and fills the beams in cloud order; the k-th point with a finite,
-  // positive range therefore belongs to the k-th finite beam.
+  // toPolarScan validates the bearings and fills the beams in cloud order, in increasing beams; the k-th
+  // point it takes as a return (finite, at least options.min_range from the sensor: the same test as here)
+  // therefore belongs to the k-th beam it gave a range, NaN marking the others (a range may be inf). A
+  // point closer than min_range counted here but not there made this loop run past the beams (a fuzz
+  // finding: ASan heap-buffer-overflow).
   const PolarScan polar = ::polarscan::toPolarScan(cloud, geometry, options);
   PointT placeholder{};
   placeholder.x = placeholder.y = placeholder.z = std::numeric_limits<float>::quiet_NaN();
@@ -39,8 +42,10 @@ void placeOnBeams(const pcl::PointCloud<PointT>& cloud, const ScanGeometry& geom
   out.resize(geometry.beam_count, placeholder);
   std::size_t beam = 0;
   for (const PointT& p : cloud) {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || std::hypot(p.x, p.y) <= 0.0f) continue;
-    while (!std::isfinite(polar.ranges[beam])) ++beam;
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
+    const double r = std::hypot(static_cast<double>(p.x), static_cast<double>(p.y));
+    if (!(r > 0.0) || r < options.min_range) continue;
+    while (std::isnan(polar.ranges[beam])) ++beam;
     out[beam++] = p;
   }
   out.width = static_cast<std::uint32_t>(geometry.beam_count);
