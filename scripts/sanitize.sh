@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
-# CI's sanitizer stage (docs/reliability.md), after scripts/test.sh:
+# The sanitizer stage of the test suite (docs/reliability.md), run by scripts/test.sh after ctest:
 #  1. build-fuzz/: clang with AddressSanitizer + UndefinedBehaviorSanitizer (and libFuzzer coverage) on
 #     every library; the unit tests run there (not the package test, which rebuilds the project, nor the
 #     ICP-instantiating ones), then every fuzz harness over its seed corpus for FUZZ_SECONDS each
-#     (default 20; scripts/fuzz.sh).
+#     (default 30; scripts/fuzz.sh).
 #  2. build-tsan/: clang with ThreadSanitizer; only the concurrency test (one matcher per thread).
 # Any sanitizer report fails the run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-fuzz_seconds="${FUZZ_SECONDS:-20}"
+fuzz_seconds="${FUZZ_SECONDS:-30}"
 jobs="$(nproc)"
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
@@ -38,10 +38,13 @@ for t in "${unit_tests[@]}"; do
   echo "sanitize: $t"
   "$exe" --gtest_brief=1
 done
+echo "sanitize: unit tests under ASan+UBSan done at $(( $(date +%s) - start )) s"
 bash scripts/fuzz.sh "$fuzz_seconds" build-fuzz
+echo "sanitize: fuzz smoke done at $(( $(date +%s) - start )) s"
 
 start=$(date +%s)
 configure build-tsan -DPOLARSCAN_SANITIZERS=thread
 cmake --build build-tsan -j "$jobs" --target test_concurrent_matching
 echo "sanitize: TSan build took $(( $(date +%s) - start )) s"
 TSAN_OPTIONS="halt_on_error=1" build-tsan/test/robust/test_concurrent_matching
+echo "sanitize: all stages passed"
