@@ -1,5 +1,6 @@
 #include <polarscan/io/scan_pcd.h>
 
+#include <cctype>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -162,6 +163,7 @@ std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
   std::set<std::string> seen;
   std::optional<ScanGeometry> geometry;
   std::vector<std::string> fields, sizes, types, counts, data;
+  std::size_t type_line = 0;
   double points = 0.0;
   std::string text;
   std::size_t line = 1;
@@ -183,7 +185,10 @@ std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
         if (std::strtol(c.c_str(), nullptr, 10) < 1)
           throw FormatError(path, line, "COUNT " + c + ": every field needs a count >= 1");
     }
-    if (key == "TYPE") types = words(text.substr(start + key.size()));
+    if (key == "TYPE") {
+      types = words(text.substr(start + key.size()));
+      type_line = line;
+    }
     if (key == "SIZE") {
       sizes = words(text.substr(start + key.size()));
       // A SIZE of -4 made PCL's conversion read past the end of its buffer too (a fuzz finding).
@@ -214,6 +219,17 @@ std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
     throw FormatError(path, 0, "not a PCD file: FIELDS has " + std::to_string(fields.size()) + " names, SIZE " +
                                    std::to_string(sizes.size()) + ", TYPE " + std::to_string(types.size()) +
                                    ", COUNT " + std::to_string(counts.size()) + " entries (they must match)");
+  // A TYPE PCL has no type for (a fuzz finding: TYPE T left x unmapped, and PCL's conversion then bound a
+  // reference to the first point of an empty cloud, UBSan): I or U of 1, 2 or 4 bytes, F of 4 or 8.
+  for (std::size_t k = 0; k < types.size(); ++k) {
+    const std::string t = types[k].size() == 1 ? std::string(1, static_cast<char>(std::toupper(
+                                                                     static_cast<unsigned char>(types[k][0]))))
+                                               : types[k];
+    const bool valid = (t == "I" || t == "U") ? sizes[k] != "8" : t == "F" && (sizes[k] == "4" || sizes[k] == "8");
+    if (!valid)
+      throw FormatError(path, type_line, "TYPE " + types[k] + " of SIZE " + sizes[k] + " (field " + fields[k] +
+                                             "): expected I or U of 1, 2 or 4 bytes, or F of 4 or 8");
+  }
   // As PCL's reader decides: binary_compressed or binary by the prefix of the word after DATA, else ascii
   // (a fuzzed "binary_compressed<garbage>" went past this check as not compressed, and PCL allocated).
   const std::string format = data.empty() ? std::string() : data[0];

@@ -276,6 +276,16 @@ TEST(ScanPCD, FieldOfCountZeroOrBadSizeIsRejectedBeforePclReadsPastItsBuffer) {
     EXPECT_EQ(e.line(), 4u);
     EXPECT_NE(std::string(e.what()).find("SIZE -4"), std::string::npos) << e.what();
   }
+  // And a TYPE PCL has no type for (PCL's conversion bound a reference to a point of an empty cloud).
+  bad.write("# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE T F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
+            "POINTS 2\nDATA ascii\n1 0 0\n0 1 0\n");
+  try {
+    io::loadScanPCD(bad.path(), cloud);
+    FAIL() << "expected FormatError";
+  } catch (const io::FormatError& e) {
+    EXPECT_EQ(e.line(), 5u);
+    EXPECT_NE(std::string(e.what()).find("TYPE T of SIZE 4 (field x)"), std::string::npos) << e.what();
+  }
   // And more FIELDS than SIZE and TYPE entries (PCL dereferenced null).
   bad.write("# .PCD v0.7\nVERSION 0.7\nFIELDS x y q y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
             "POINTS 2\nDATA ascii\n1 0 0\n0 1 0\n");
