@@ -43,15 +43,16 @@ class ScanDirectory {
     companions_.clear();  // removes their temporary files
     index_.reset();
     std::error_code ignored;
-    for (const std::string& path : written_) std::filesystem::remove(path, ignored);
+    // The scans are numbered: their names are made again rather than kept (10^6 names cost 90 MB).
+    for (std::size_t k = 0; k < written_; ++k) std::filesystem::remove(numberedScanPath(dir_, prefix_, k), ignored);
     if (created_dir_) std::filesystem::remove(dir_, ignored);  // only when empty
   }
 
   /** \brief Writes the next scan and its index row (`columns`, tab-separated, after the file name). */
   void add(const io::LaserScan& scan, const std::string& columns) {
-    const std::string path = numberedScanPath(dir_, prefix_, written_.size());
+    const std::string path = numberedScanPath(dir_, prefix_, written_);
     saveLaserScan(path, scan, binary_);
-    written_.push_back(path);
+    ++written_;
     index_->stream() << std::filesystem::path(path).filename().string() << "\t" << columns << "\n";
   }
 
@@ -75,11 +76,11 @@ class ScanDirectory {
       throw UsageError(e.what());
     }
     finished_ = true;
-    std::cout << "wrote " << written_.size() << " scans to " << dir_ << " (index " << index_->path() << ")\n";
+    std::cout << "wrote " << written_ << " scans to " << dir_ << " (index " << index_->path() << ")\n";
     for (const auto& [name, file] : companions_) std::cout << "wrote " << file->path() << "\n";
   }
 
-  std::size_t count() const { return written_.size(); }
+  std::size_t count() const { return written_; }
 
  private:
   std::string dir_;
@@ -89,7 +90,7 @@ class ScanDirectory {
   bool finished_ = false;
   std::unique_ptr<io::AtomicFile> index_;
   std::map<std::string, std::unique_ptr<io::AtomicFile>> companions_;
-  std::vector<std::string> written_;
+  std::size_t written_ = 0;  ///< scans written so far: DIR/<prefix>00000.pcd and on
 };
 
 std::string formatFields(std::initializer_list<double> values) {
