@@ -93,9 +93,11 @@ void requireNoHeaderAfterData(std::istream& in, const std::string& path, std::si
   const std::streampos body = in.tellg();
   std::string text;
   for (std::size_t line = first_line; std::getline(in, text); ++line) {
+    if (text.empty()) continue;       // as PCL: skipped; a line of only whitespace ends its header
     std::istringstream tokens(text);  // PCL's line type: the first word, whitespace as std::isspace says
     std::string first;
-    if (!(tokens >> first) || first[0] == '#') continue;
+    if (!(tokens >> first)) break;
+    if (first[0] == '#') continue;
     for (const char* keyword : kPclKeywords)
       if (first.rfind(keyword, 0) == 0)
         throw FormatError(path, line, "not a readable PCD file: a header line ('" + first + "') after DATA, "
@@ -168,10 +170,16 @@ std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
   std::string text;
   std::size_t line = 1;
   for (; std::getline(in, text); ++line) {
-    if (!text.empty() && text.back() == '\r') text.pop_back();
+    if (text.empty()) continue;  // PCL skips empty lines...
+    // ...but ends its header at a line of only whitespace (a fuzz finding: a " " line before WIDTH left PCL
+    // a cloud of no points, whose conversion bound a reference to its first point, UBSan).
+    if (text.find_first_not_of(" \t\r\v\f") == std::string::npos)
+      throw FormatError(path, line, "not a readable PCD file: a header line of only whitespace, where PCL's reader "
+                                    "ends the header");
+    if (text.back() == '\r') text.pop_back();
     if (text.rfind(kTag, 0) == 0) geometry = parseGeometryLine(path, line, text);
     const std::size_t start = text.find_first_not_of(" \t");
-    if (start == std::string::npos || text[start] == '#') continue;
+    if (text[start] == '#') continue;
     const std::string key = text.substr(start, text.find_first_of(" \t", start) - start);
     if (!keywords.count(key))
       throw FormatError(path, line, "not a PCD file: expected a header keyword (VERSION FIELDS SIZE TYPE COUNT WIDTH "

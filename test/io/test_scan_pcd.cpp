@@ -286,6 +286,16 @@ TEST(ScanPCD, FieldOfCountZeroOrBadSizeIsRejectedBeforePclReadsPastItsBuffer) {
     EXPECT_EQ(e.line(), 5u);
     EXPECT_NE(std::string(e.what()).find("TYPE T of SIZE 4 (field x)"), std::string::npos) << e.what();
   }
+  // And a line of only whitespace before WIDTH: PCL's reader ends its header there (a cloud of no points).
+  bad.write("# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n \nWIDTH 2\nHEIGHT 1\n"
+            "POINTS 2\nDATA ascii\n1 0 0\n0 1 0\n");
+  try {
+    io::loadScanPCD(bad.path(), cloud);
+    FAIL() << "expected FormatError";
+  } catch (const io::FormatError& e) {
+    EXPECT_EQ(e.line(), 6u);
+    EXPECT_NE(std::string(e.what()).find("a header line of only whitespace"), std::string::npos) << e.what();
+  }
   // And more FIELDS than SIZE and TYPE entries (PCL dereferenced null).
   bad.write("# .PCD v0.7\nVERSION 0.7\nFIELDS x y q y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
             "POINTS 2\nDATA ascii\n1 0 0\n0 1 0\n");
