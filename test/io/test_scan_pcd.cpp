@@ -253,57 +253,37 @@ TEST(ScanPCD, CompressedBlockSizesMustMatchTheHeader) {
   }
 }
 
-TEST(ScanPCD, FieldOfCountZeroOrBadSizeIsRejectedBeforePclReadsPastItsBuffer) {
-  // Fuzz finding: COUNT 0 for z made pcl::fromPCLPointCloud2 read past the end of the data (ASan).
+TEST(ScanPCD, HeadersPclWouldMisreadAreRejectedBeforePclReadsPastItsBuffer) {
+  // Fuzz findings of the scan_pcd harness, each a header PCL's reader takes as it is and then reads, or
+  // converts, outside its buffer. Each must be a FormatError naming the line (0: the whole header) and
+  // what is wrong, before PCL sees the file.
+  struct Case {
+    const char* header;  ///< the lines between VERSION and WIDTH
+    std::size_t line;
+    const char* expected;
+  };
+  const Case cases[] = {
+      // COUNT 0 for z made pcl::fromPCLPointCloud2 read past the end of the data (ASan).
+      {"FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 0\n", 6, "COUNT 0"},
+      // A SIZE of -4, the next finding.
+      {"FIELDS x y z\nSIZE 4 4 -4\nTYPE F F F\nCOUNT 1 1 1\n", 4, "SIZE -4"},
+      // A TYPE PCL has no type for: its conversion bound a reference to a point of an empty cloud (UBSan).
+      {"FIELDS x y z\nSIZE 4 4 4\nTYPE T F F\nCOUNT 1 1 1\n", 5, "TYPE T of SIZE 4 (field x)"},
+      // A line of only whitespace: PCL's reader ends its header there, a cloud of no points (UBSan).
+      {"FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n \n", 6, "a header line of only whitespace"},
+      // More FIELDS than SIZE and TYPE entries: PCL dereferenced null.
+      {"FIELDS x y q y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n", 0, "FIELDS has 5 names, SIZE 3"}};
   TempFile bad(".pcd");
-  bad.write("# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 0\nWIDTH 2\nHEIGHT 1\n"
-            "POINTS 2\nDATA ascii\n1 0\n0 1\n");
   pcl::PointCloud<pcl::PointXYZ> cloud;
-  try {
-    io::loadScanPCD(bad.path(), cloud);
-    FAIL() << "expected FormatError";
-  } catch (const io::FormatError& e) {
-    EXPECT_EQ(e.line(), 6u);
-    EXPECT_NE(std::string(e.what()).find("COUNT 0"), std::string::npos) << e.what();
-  }
-  // And a SIZE of -4 (the next finding of the same harness).
-  bad.write("# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 -4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
-            "POINTS 2\nDATA ascii\n1 0 0\n0 1 0\n");
-  try {
-    io::loadScanPCD(bad.path(), cloud);
-    FAIL() << "expected FormatError";
-  } catch (const io::FormatError& e) {
-    EXPECT_EQ(e.line(), 4u);
-    EXPECT_NE(std::string(e.what()).find("SIZE -4"), std::string::npos) << e.what();
-  }
-  // And a TYPE PCL has no type for (PCL's conversion bound a reference to a point of an empty cloud).
-  bad.write("# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE T F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
-            "POINTS 2\nDATA ascii\n1 0 0\n0 1 0\n");
-  try {
-    io::loadScanPCD(bad.path(), cloud);
-    FAIL() << "expected FormatError";
-  } catch (const io::FormatError& e) {
-    EXPECT_EQ(e.line(), 5u);
-    EXPECT_NE(std::string(e.what()).find("TYPE T of SIZE 4 (field x)"), std::string::npos) << e.what();
-  }
-  // And a line of only whitespace before WIDTH: PCL's reader ends its header there (a cloud of no points).
-  bad.write("# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n \nWIDTH 2\nHEIGHT 1\n"
-            "POINTS 2\nDATA ascii\n1 0 0\n0 1 0\n");
-  try {
-    io::loadScanPCD(bad.path(), cloud);
-    FAIL() << "expected FormatError";
-  } catch (const io::FormatError& e) {
-    EXPECT_EQ(e.line(), 6u);
-    EXPECT_NE(std::string(e.what()).find("a header line of only whitespace"), std::string::npos) << e.what();
-  }
-  // And more FIELDS than SIZE and TYPE entries (PCL dereferenced null).
-  bad.write("# .PCD v0.7\nVERSION 0.7\nFIELDS x y q y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
-            "POINTS 2\nDATA ascii\n1 0 0\n0 1 0\n");
-  try {
-    io::loadScanPCD(bad.path(), cloud);
-    FAIL() << "expected FormatError";
-  } catch (const io::FormatError& e) {
-    EXPECT_NE(std::string(e.what()).find("FIELDS has 5 names, SIZE 3"), std::string::npos) << e.what();
+  for (const Case& c : cases) {
+    bad.write(std::string("# .PCD v0.7\nVERSION 0.7\n") + c.header + "WIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n1 0 0\n0 1 0\n");
+    try {
+      io::loadScanPCD(bad.path(), cloud);
+      ADD_FAILURE() << c.expected << ": expected FormatError";
+    } catch (const io::FormatError& e) {
+      EXPECT_EQ(e.line(), c.line) << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos) << e.what();
+    }
   }
 }
 
