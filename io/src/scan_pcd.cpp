@@ -211,6 +211,9 @@ std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
       if (n > ScanGeometry::kMaxBeamCount)
         throw FormatError(path, line, key + " " + value[0] + " is more than the " +
                                           std::to_string(ScanGeometry::kMaxBeamCount) + " beams a scan may have");
+      // PCL converts a cloud of no points by binding a reference to its first point (a fuzz finding, UBSan);
+      // a scan has a point per beam anyway.
+      if (key == "POINTS" && n == 0) throw FormatError(path, line, "POINTS 0: a scan has a point on every beam");
       if (key == "POINTS") points = static_cast<double>(n);
     }
     if (key == "DATA") {  // end of the header
