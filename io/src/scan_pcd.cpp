@@ -218,6 +218,8 @@ std::optional<ScanGeometry> readScanPCDGeometry(const std::string& path) {
     }
     if (key == "DATA") {  // end of the header
       data = words(text.substr(start + key.size()));
+      // PCL reads the word after DATA with vector::at, and lets its out_of_range through (a fuzz finding).
+      if (data.empty()) throw FormatError(path, line, "DATA without its format (ascii, binary or binary_compressed)");
       requireNoHeaderAfterData(in, path, line + 1);
       break;
     }

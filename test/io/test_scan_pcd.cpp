@@ -273,6 +273,8 @@ TEST(ScanPCD, HeadersPclWouldMisreadAreRejectedBeforePclReadsPastItsBuffer) {
       {"FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n \n", 6, "a header line of only whitespace"},
       // No points: PCL's conversion bound a reference to the first point of the empty cloud (UBSan).
       {"FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nPOINTS 0\n", 7, "POINTS 0: a scan has a point on every beam"},
+      // DATA without its format: PCL's reader threw std::out_of_range from vector::at.
+      {"FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nPOINTS 2\nDATA\n", 9, "DATA without its format"},
       // More FIELDS than SIZE and TYPE entries: PCL dereferenced null.
       {"FIELDS x y q y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n", 0, "FIELDS has 5 names, SIZE 3"}};
   TempFile bad(".pcd");

@@ -95,6 +95,8 @@ ScanGeometry loadScanPCD(const std::string& path, pcl::PointCloud<PointT>& cloud
     rc = pcl::io::loadPCDFile(path, raw);
   } catch (const pcl::IOException& e) {
     throw FormatError(path, 0, std::string("not a readable PCD file (") + e.detailedMessage() + ")");
+  } catch (const std::exception& e) {  // PCL's reader lets others through too (std::out_of_range)
+    throw FormatError(path, 0, std::string("not a readable PCD file (PCL's reader: ") + e.what() + ")");
   }
   if (rc != 0) throw FormatError(path, 0, "not a readable PCD file (PCL's reader failed)");
   try {
