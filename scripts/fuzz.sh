@@ -9,6 +9,8 @@
 #                                          (with SECONDS > 0 too: whichever comes first)
 #   FUZZ_ONLY="scan_pcd relations" ...     only these harnesses
 #   FUZZ_MAX_LEN=1024 ...                  longest input libFuzzer makes (default: the largest seed)
+#   FUZZ_SEED=1 ...                        libFuzzer's random seed (default: a new one each run); the CI
+#                                          smoke fixes it, so that it explores the same inputs every time
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-30}"
@@ -33,6 +35,7 @@ for exe in "$dir"/fuzz_*; do
   limit=(-max_total_time="$seconds")
   [ "$runs" -ge 0 ] && limit=(-runs="$runs") && [ "$seconds" -gt 0 ] && limit+=(-max_total_time="$seconds")
   [ -n "${FUZZ_MAX_LEN:-}" ] && limit+=(-max_len="$FUZZ_MAX_LEN")
+  [ -n "${FUZZ_SEED:-}" ] && limit+=(-seed="$FUZZ_SEED")
   start=$(date +%s)
   set +e
   "$exe" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \

@@ -39,7 +39,9 @@ for t in "${unit_tests[@]}"; do
   "$exe" --gtest_brief=1
 done
 echo "sanitize: unit tests under ASan+UBSan done at $(( $(date +%s) - start )) s"
-bash scripts/fuzz.sh "$fuzz_seconds" build-fuzz
+# A fixed seed: the smoke replays every seed and finding, then explores the same inputs on every run (the
+# campaign, scripts/fuzz.sh without a seed, is where new inputs are searched for).
+FUZZ_SEED="${FUZZ_SEED:-1}" bash scripts/fuzz.sh "$fuzz_seconds" build-fuzz
 echo "sanitize: fuzz smoke done at $(( $(date +%s) - start )) s"
 
 start=$(date +%s)
