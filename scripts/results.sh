@@ -7,14 +7,7 @@
 # usage: scripts/results.sh [--no-bench]      (build first: scripts/build.sh; takes about 20 minutes)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bin="${POLARSCAN:-build/apps/polarscan}"
-shared="${POLARSCAN_SHARED_DATA:-../shared/data}"
-out=docs/results
-figs=docs/figures
-mkdir -p "$out" "$figs"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-run() { echo "+ $*" >&2; "$@"; }
+source scripts/results-common.sh
 # Methods: PSM alone, the robust pipeline (+moved: cross-scan detection, removal or restoration), the paper's
 # size/gradient targets (psm+INTERP), and PCL's ICP alone, after the moved targets and after the paper's.
 all_methods=psm,psm+moved,psm+linear+moved,psm+cartesian+moved,psm+linear,psm+nearest,psm+polynomial,psm+cartesian,icp,icp+moved,icp+linear,icp2d,ndt2d

@@ -8,14 +8,7 @@
 # usage: scripts/slam-results.sh    (build first: scripts/build.sh; about 2 minutes)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bin="${POLARSCAN:-build/apps/polarscan}"
-shared="${POLARSCAN_SHARED_DATA:-../shared/data}"
-out=docs/results
-figs=docs/figures
-mkdir -p "$out" "$figs"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-run() { echo "+ $*" >&2; "$@"; }
+source scripts/results-common.sh
 log=data/mit-csail/mit-csail_FLASER.clf.gz
 relations=data/mit-csail/mit-csail.relations
 
