@@ -65,14 +65,17 @@ void printConsistency(const CommandLine& cl, const slam::Trajectory& trajectory,
     chained.push_back(chain.poses[c]);
   }
   std::printf("# map consistency on the %zu scans the local relations chain (of %zu): mean distance of each scan's\n"
-              "# returns to the lines of its 3 + 3 neighbours' map, all placed by the same poses\n",
+              "# returns to the lines of its 3 + 3 neighbours' map, all placed by the same poses; and the mean\n"
+              "# shift of each scan's pose when refined against that map (point-to-line, from its pose)\n",
               points.size(), chain.times.size());
-  std::printf("%-12s %8s %12s %10s\n", "poses", "scans", "mean_mm", "matched%");
+  std::printf("%-12s %8s %12s %10s %10s %10s %8s\n", "poses", "scans", "mean_mm", "matched%", "shift_mm", "shift_deg",
+              "refined");
   for (const auto& [label, poses] : {std::pair<const char*, const std::vector<slam::Pose2>*>{"trajectory", &estimated},
                                      {"relations", &chained}}) {
     const slam::MapConsistency m = slam::mapConsistency(points, *poses);
-    std::printf("%-12s %8zu %12.3f %10.1f\n", label, m.scans, 1000.0 * m.mean_distance,
-                100.0 * static_cast<double>(m.matched) / static_cast<double>(std::max<std::size_t>(m.returns, 1)));
+    std::printf("%-12s %8zu %12.3f %10.1f %10.2f %10.3f %8zu\n", label, m.scans, 1000.0 * m.mean_distance,
+                100.0 * static_cast<double>(m.matched) / static_cast<double>(std::max<std::size_t>(m.returns, 1)),
+                1000.0 * m.mean_shift_translation, m.mean_shift_rotation * 180.0 / M_PI, m.refined);
   }
   (void)path;
 }

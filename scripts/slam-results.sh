@@ -23,6 +23,7 @@ cp "$work/mit/map.svg" "$figs/slam-mit-csail.svg"
     "keyframe distance 0.5 m:--keyframe-distance 0.5" "keyframe angle 5 deg:--keyframe-angle 5" \
     "keyframe angle 20 deg:--keyframe-angle 20" "search radius 1 m:--search-radius 1" "search radius 4 m:--search-radius 4" \
     "max candidates 2:--max-candidates 2" "max candidates 10:--max-candidates 10" \
+    "match outlier gate 9.21:--match-outlier-gate 9.21" "never outvote a match:--match-outlier-gate inf" \
     "odometry noise x0.4:--odometry-noise 0.002,0.008,0.4,0.04" "odometry noise x2.5:--odometry-noise 0.0125,0.05,2.5,0.25" \
     "matcher psm+moved:--matcher psm+moved" "matcher psm+linear+moved:--matcher psm+linear+moved" \
     "no refinement (PSM alone):--refine-keyframes 0" "refinement keyframes 1:--refine-keyframes 1" \
@@ -57,6 +58,17 @@ if [ -d "$shared/radish-corrected" ]; then
         closures=$("$bin" slam --keyframes "$kf" --matcher "$matcher" --out "$work/$name-$matcher" | awk '$1 == "closures" { print $2 }')
         row "slam $matcher" "$work/$name-$matcher/trajectory.tsv" "$closures"
         cp "$work/$name-$matcher/map.png" "$figs/slam-$name-$matcher.png"
+      done
+    done
+    echo
+    echo "# The same, SLAM with PSM, for other outlier gates of the keyframe odometry (--match-outlier-gate, chi^2 2 dof)"
+    printf "%-10s %-26s %10s %10s %10s %10s\n" log gate ate_rmse_m rpe_t_cm rpe_r_deg outvoted
+    for name in acapulco edmonton; do
+      kf="$shared/radish-corrected/$name-corrected.log.gz"
+      for gate in 3 5.99 9.21 13.8 30 inf; do
+        outvoted=$("$bin" slam --keyframes "$kf" --match-outlier-gate "$gate" --out "$work/$name-gate" | awk '$1 == "outvoted" { print $2 }')
+        "$bin" eval --trajectory "$work/$name-gate/trajectory.tsv" --keyframes "$kf" |
+          awk -v lg="$name" -v g="$gate" -v c="$outvoted" '$1 == "ate_rmse_m" { ate = $2 } $1 == "rpe" { printf "%-10s %-26s %10.3f %10s %10s %10s\n", lg, g, ate, $3, $6, c }'
       done
     done
   } >"$out/slam-radish.txt"

@@ -46,6 +46,9 @@ void addInputOptions(CommandLine& cl) {
        "wheel odometry noise T,TM,R,RR: sigma_t = T + TM * distance [m], sigma_theta = R [deg] + RR * turn "
        "(fused with each match within a 3-dof chi^2 gate of 11.34)")
       ("no-odometry-fusion", po::bool_switch(), "use the log's odometry as motion prior only, never fuse it")
+      ("match-outlier-gate", po::value<double>()->default_value(5.99),
+       "a match whose translation is farther than this from the odometry's and from constant velocity's is "
+       "outvoted and the odometry stands [chi^2, 2 dof]; inf: never")
       ("refine-keyframes", po::value<std::size_t>()->default_value(5),
        "refine every match against a local map of this many keyframes (point-to-line; 0: PSM alone)")
       ("map-resolution", po::value<double>()->default_value(0.05), "occupancy grid cell [m]")
@@ -101,6 +104,7 @@ slam::SlamConfig slamConfig(const CommandLine& cl, bool closures) {
     throw UsageError("--odometry-noise '" + cl.get<std::string>("odometry-noise") + "': expected T,TM,R,RR");
   }
   config.odometry.fuse_odometry = !cl.get<bool>("no-odometry-fusion");
+  config.odometry.match_outlier_gate = cl.get<double>("match-outlier-gate");
   config.odometry.refinement_keyframes = cl.get<std::size_t>("refine-keyframes");
   config.odometry.timing = scanTimingOption(cl);
   if (closures) {
@@ -171,9 +175,10 @@ void printSummary(const slam::ScanLog& log, const slam::Slam& slam, double total
                   bool closures) {
   const slam::SlamTiming& t = slam.timing();
   std::printf("input        %s\nscans        %zu\nkeyframes    %zu\nfailed       %zu matches (the prior stands)\n"
+              "outvoted     %zu matches by the odometry and constant velocity (the odometry stands)\n"
               "fused        %zu matches with the log's odometry\nrefined      %zu matches against the local map\n",
               log.source.c_str(), log.scans.size(), slam.keyframes().size(), slam.odometry().failedMatches(),
-              slam.odometry().fusedMatches(), slam.odometry().refinedMatches());
+              slam.odometry().outvotedMatches(), slam.odometry().fusedMatches(), slam.odometry().refinedMatches());
   if (closures) {
     const slam::LoopClosureStats& s = slam.closureStats();
     std::printf("closures     %zu accepted of %zu candidates (rejected: %zu not converged, %zu residual, %zu overlap, "

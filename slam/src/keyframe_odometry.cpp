@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -38,6 +39,8 @@ void OdometryConfig::validate() const {
   requirePositive(odometry_sigma_rotation, "odometry_sigma_rotation");
   requirePositive(odometry_sigma_per_radian, "odometry_sigma_per_radian");
   requirePositive(odometry_gate, "odometry_gate");
+  if (!(match_outlier_gate > 0.0))
+    throw std::invalid_argument("odometry match_outlier_gate = " + std::to_string(match_outlier_gate) + " must be > 0");
   requirePositive(prior_sigma_per_metre, "prior_sigma_per_metre");
   requirePositive(prior_sigma_per_radian, "prior_sigma_per_radian");
   requirePositive(prior_disagreement_translation, "prior_disagreement_translation");
@@ -50,24 +53,30 @@ void OdometryConfig::validate() const {
 KeyframeOdometry::KeyframeOdometry(const OdometryConfig& config)
     : config_((config.validate(), config)), matcher_(boundedMatcher(config)), local_map_(config.local_map) {}
 
-std::vector<Pose2> KeyframeOdometry::motionPriors(const ScanFrame& frame) const {
+std::optional<Pose2> KeyframeOdometry::constantVelocityPrior(double timestamp) const {
   const std::size_t n = scans_.size();
+  if (n < 2) return std::nullopt;
+  // The last motion, scaled to this scan's time step.
   const Pose2 last = scanPose(n - 1);
+  const double dt_last = scans_[n - 1].timestamp - scans_[n - 2].timestamp;
+  const double dt = timestamp - scans_[n - 1].timestamp;
+  const double scale = dt_last > 0.0 && dt >= 0.0 ? std::min(dt / dt_last, 3.0) : 1.0;
+  return compose(last, scale * between(scanPose(n - 2), last));
+}
+
+std::vector<Pose2> KeyframeOdometry::motionPriors(const ScanFrame& frame) const {
+  const Pose2 last = scanPose(scans_.size() - 1);
   std::vector<Pose2> priors;
   if (frame.odometry && last_odometry_) priors.push_back(compose(last, between(*last_odometry_, *frame.odometry)));
-  if (n < 2) {
+  const std::optional<Pose2> constant = constantVelocityPrior(frame.timestamp);
+  if (!constant) {
     if (priors.empty()) priors.push_back(last);
     return priors;
   }
-  // Constant velocity: the last motion, scaled to this scan's time step.
-  const double dt_last = scans_[n - 1].timestamp - scans_[n - 2].timestamp;
-  const double dt = frame.timestamp - scans_[n - 1].timestamp;
-  const double scale = dt_last > 0.0 && dt >= 0.0 ? std::min(dt / dt_last, 3.0) : 1.0;
-  const Pose2 constant = compose(last, scale * between(scanPose(n - 2), last));
-  if (priors.empty()) return {constant};
-  const Pose2 d = between(priors.front(), constant);
+  if (priors.empty()) return {*constant};
+  const Pose2 d = between(priors.front(), *constant);
   if (d.head<2>().norm() > config_.prior_disagreement_translation || std::abs(d.z()) > config_.prior_disagreement_rotation)
-    priors.push_back(constant);
+    priors.push_back(*constant);
   return priors;
 }
 
@@ -89,12 +98,35 @@ Eigen::Matrix3d KeyframeOdometry::priorCovariance(const Pose2& motion, bool odom
   return edgeCovariance(Eigen::Vector3d(t * t, t * t, r * r).asDiagonal());
 }
 
+double KeyframeOdometry::distance(const ScanMatch& m, const Pose2& motion, const Eigen::Matrix3d& covariance) const {
+  Pose2 o = motion;
+  o.z() = m.pose.z() + wrapAngle(o.z() - m.pose.z());  // unwrapped next to the match's angle
+  const Eigen::Vector3d e = o - m.pose;
+  const double d = e.dot((edgeCovariance(m.covariance) + covariance).ldlt().solve(e));
+  return std::isfinite(d) ? d : std::numeric_limits<double>::infinity();
+}
+
+double KeyframeOdometry::translationDistance(const ScanMatch& m, const Pose2& motion, const Eigen::Matrix3d& covariance) const {
+  const Eigen::Vector2d e = motion.head<2>() - m.pose.head<2>();
+  const Eigen::Matrix2d c = (edgeCovariance(m.covariance) + covariance).topLeftCorner<2, 2>();
+  const double d = e.dot(c.ldlt().solve(e));
+  return std::isfinite(d) ? d : std::numeric_limits<double>::infinity();
+}
+
+bool KeyframeOdometry::outvotedByPriors(const ScanMatch& m, const Pose2& odometry_motion, double timestamp) const {
+  const std::optional<Pose2> constant = constantVelocityPrior(timestamp);
+  if (!constant || !(translationDistance(m, odometry_motion, priorCovariance(odometry_motion, true)) > config_.match_outlier_gate))
+    return false;
+  const Pose2 last = scanPose(scans_.size() - 1);
+  return translationDistance(m, between(keyframes_.back().pose, *constant), priorCovariance(between(last, *constant), false)) >
+         config_.match_outlier_gate;
+}
+
 bool KeyframeOdometry::fuse(ScanMatch& m, const Pose2& odometry_motion) const {
   Pose2 o = odometry_motion;
   o.z() = m.pose.z() + wrapAngle(o.z() - m.pose.z());  // unwrapped next to the match's angle
   const Eigen::Matrix3d cm = edgeCovariance(m.covariance), co = priorCovariance(odometry_motion, true);
-  const Eigen::Vector3d e = o - m.pose;
-  if (!(e.dot((cm + co).ldlt().solve(e)) <= config_.odometry_gate)) return false;
+  if (!(distance(m, odometry_motion, co) <= config_.odometry_gate)) return false;
   const Eigen::Matrix3d im = cm.inverse(), io = co.inverse();
   const Eigen::Matrix3d fused = (im + io).inverse();
   m.pose = fused * (im * m.pose + io * o);
@@ -137,37 +169,44 @@ bool KeyframeOdometry::add(const ScanFrame& frame) {
   }
   const std::size_t k = keyframes_.size() - 1;
   const Keyframe& keyframe = keyframes_[k];
-  // The first prior's match, unless another prior's converged with a smaller residual.
+  // The odometry since the keyframe, where both scans have it.
+  std::optional<Pose2> odometry_motion;
+  if (frame.odometry && keyframe.odometry) odometry_motion = between(*keyframe.odometry, *frame.odometry);
+  // A match from every prior; of those that converged and are not outvoted, the smallest residual's.
   const std::vector<Pose2> priors = motionPriors(frame);
-  Pose2 guess = between(keyframe.pose, priors.front());
-  ScanMatch m = matcher_.match(frame.scan, guess);
-  for (std::size_t p = 1; p < priors.size(); ++p) {
-    const Pose2 start = between(keyframe.pose, priors[p]);
-    const ScanMatch other = matcher_.match(frame.scan, start);
-    if (other.converged && (!m.converged || other.mean_residual < m.mean_residual)) {
-      m = other;
+  const Pose2 fallback = between(keyframe.pose, priors.front());
+  Pose2 guess = fallback;
+  ScanMatch m;
+  bool outvoted = false;
+  for (const Pose2& prior : priors) {
+    const Pose2 start = between(keyframe.pose, prior);
+    const ScanMatch candidate = matcher_.match(frame.scan, start);
+    if (!candidate.converged) continue;
+    if (odometry_motion && last_odometry_ && outvotedByPriors(candidate, *odometry_motion, frame.timestamp)) {
+      outvoted = true;
+      continue;
+    }
+    if (!m.converged || candidate.mean_residual < m.mean_residual) {
+      m = candidate;
       guess = start;
     }
   }
-  if (!m.converged) ++failed_;
+  if (!m.converged) ++(outvoted ? outvoted_ : failed_);
   // The sensor's velocity since the previous scan (its own frame), to deskew the returns with.
   std::vector<Eigen::Vector2d> points;
   bool refined = false;
   if (refining) {
     const Pose2 previous = scanPose(scans_.size() - 1);
-    const Pose2 now = compose(keyframe.pose, m.converged ? m.pose : guess);
+    const Pose2 now = compose(keyframe.pose, m.converged ? m.pose : fallback);
     const double dt = frame.timestamp - scans_.back().timestamp;
     const Pose2 velocity = dt > 0.0 ? Pose2(between(previous, now) / dt) : Pose2(Pose2::Zero());
     points = deskewedPoints(frame.scan, velocity, config_.timing, config_.refinement.max_range);
     refined = m.converged && refine(m, points, guess);
     if (refined) ++refined_;
   }
-  // The odometry since the keyframe, where both scans have it.
-  std::optional<Pose2> odometry_motion;
-  if (frame.odometry && keyframe.odometry) odometry_motion = between(*keyframe.odometry, *frame.odometry);
   const bool fused = m.converged && config_.fuse_odometry && odometry_motion && fuse(m, *odometry_motion);
   if (fused) ++fused_;
-  const Pose2 relative = m.converged ? m.pose : guess;
+  const Pose2 relative = m.converged ? m.pose : fallback;
   scans_.push_back({frame.timestamp, k, relative, m.converged, fused, refined});
   last_odometry_ = frame.odometry;
   const bool far = relative.head<2>().norm() > config_.keyframe_distance || std::abs(relative.z()) > config_.keyframe_angle;

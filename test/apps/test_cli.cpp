@@ -525,8 +525,11 @@ TEST_F(CliTest, EvalSkipsAnUnreadablePairScoresTheOthersAndExitsThree) {
   EXPECT_EQ(skipped.front().second.get<std::string>("item"), bad_id);
   EXPECT_NE(skipped.front().second.get<std::string>("reason").find(bad), std::string::npos) << r.out;
   EXPECT_EQ(readTsv(dir_ / "per.tsv").size(), 1u + 199u);  // header, every readable pair scored
-  for (const auto& summary : json.get_child("summaries"))
-    if (summary.second.get<std::string>("family").empty()) EXPECT_EQ(summary.second.get<int>("pairs"), 199);
+  for (const auto& summary : json.get_child("summaries")) {
+    if (summary.second.get<std::string>("family").empty()) {
+      EXPECT_EQ(summary.second.get<int>("pairs"), 199);
+    }
+  }
 
   const CliResult table = run("eval --pairs " + path("set") + " --methods psm --limit 140");
   EXPECT_EQ(table.status, 3);

@@ -35,6 +35,13 @@ TEST(MapConsistency, TruePosesLayTheScansTighterThanPerturbedOnes) {
   EXPECT_GT(good.matched, good.returns * 8 / 10);
   EXPECT_LT(good.mean_distance, 0.006) << "about the range noise";
   EXPECT_GT(bad.mean_distance, 1.5 * good.mean_distance);
+  // The refinement against the others' map leaves true poses nearly where they are and moves poses that are
+  // 2 cm off by about that much (the control for the shift eval --consistency reports on real data).
+  EXPECT_GE(good.refined, good.scans - 1);
+  EXPECT_GE(bad.refined, bad.scans / 2);
+  EXPECT_LT(good.mean_shift_translation, 0.004);
+  EXPECT_GT(bad.mean_shift_translation, 0.01);
+  EXPECT_GT(bad.mean_shift_translation, 3.0 * good.mean_shift_translation);
   EXPECT_THROW(mapConsistency(points, std::vector<Pose2>(3)), std::invalid_argument);
   ConsistencyConfig none;
   none.neighbours = 0;

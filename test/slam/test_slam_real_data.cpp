@@ -101,6 +101,10 @@ TEST(SlamRealData, WholeMitCsailLogOnAllRelations) {
   }
   const MapConsistency by_slam = mapConsistency(points, estimated), by_relations = mapConsistency(points, chained);
   EXPECT_LT(by_slam.mean_distance, 0.75 * by_relations.mean_distance);
+  // Refined against their neighbours' map, the relations' poses move about as far as their disagreement with
+  // SLAM (measured 17.7 mm), SLAM's several times less (3.1 mm; true poses of simulated scans: 3.2 mm).
+  EXPECT_GT(by_relations.mean_shift_translation, 0.01);
+  EXPECT_LT(by_slam.mean_shift_translation, 0.33 * by_relations.mean_shift_translation);
   EXPECT_GT(by_slam.matched, by_relations.matched);
 }
 

@@ -51,6 +51,13 @@ struct OdometryConfig {
   /** \brief Squared Mahalanobis distance between the match and the odometry under the sum of their
     * covariances up to which they are fused [chi^2, 3 dof]; default 11.34 (p = 0.01); range > 0. */
   double odometry_gate = 11.34;
+  /** \brief Consensus against a wrong match: a converged match whose translation lies farther than this from
+    * the log's odometry and from the constant-velocity prior is outvoted by the two (a crowd walking with
+    * the robot, a featureless corridor), and the odometry stands; where it agrees with either it stands (a
+    * stalled or slipping odometry) [squared Mahalanobis distance of the translations under the sum of the
+    * two covariances, chi^2, 2 dof]; default 5.99 (p = 0.05: of 3 to 30 it is best on the Radish logs and
+    * leaves MIT CSAIL within 0.01 cm, docs/slam.md); range > 0; infinity: never. */
+  double match_outlier_gate = 5.99;
   /** \brief Uncertainty of the constant-velocity prior when a match fails and there is no odometry, per
     * metre travelled [m/m] and per radian turned [rad/rad]; default 0.1 and 0.1; range > 0. */
   double prior_sigma_per_metre = 0.1;
@@ -146,6 +153,8 @@ class KeyframeOdometry {
   std::size_t refinedMatches() const { return refined_; }
   /** \brief Matches fused with the odometry so far. */
   std::size_t fusedMatches() const { return fused_; }
+  /** \brief Converged matches outvoted by the odometry and constant velocity so far (match_outlier_gate). */
+  std::size_t outvotedMatches() const { return outvoted_; }
   const OdometryConfig& getConfig() const { return config_; }
 
  private:
@@ -156,6 +165,16 @@ class KeyframeOdometry {
   Eigen::Matrix3d priorCovariance(const Pose2& motion, bool odometry) const;
   /** \brief Fuses the match `m` (in place) with the odometry motion since the keyframe; true when fused. */
   bool fuse(ScanMatch& m, const Pose2& odometry_motion) const;
+  /** \brief Squared Mahalanobis distance between the match and a predicted motion since the keyframe of
+    * covariance `covariance`. */
+  double distance(const ScanMatch& m, const Pose2& motion, const Eigen::Matrix3d& covariance) const;
+  /** \brief The same for the translations alone (2 dof). */
+  double translationDistance(const ScanMatch& m, const Pose2& motion, const Eigen::Matrix3d& covariance) const;
+  /** \brief The match lies beyond match_outlier_gate from the odometry motion and from the constant-velocity
+    * prior of a scan at `timestamp`. */
+  bool outvotedByPriors(const ScanMatch& m, const Pose2& odometry_motion, double timestamp) const;
+  /** \brief The world pose of a scan at `timestamp` by constant velocity; none before the second scan. */
+  std::optional<Pose2> constantVelocityPrior(double timestamp) const;
   Eigen::Matrix3d edgeCovariance(const Eigen::Matrix3d& match) const;
   /** \brief Refines the converged match `m` (in place) of scan `points` against the local map, from the
     * motion `prior` where the map leaves a direction degenerate; true when the refinement converged. */
@@ -172,6 +191,7 @@ class KeyframeOdometry {
   std::optional<Pose2> last_odometry_;
   std::size_t failed_ = 0;
   std::size_t fused_ = 0;
+  std::size_t outvoted_ = 0;
   std::size_t refined_ = 0;
   LocalMap local_map_;
   bool local_map_stale_ = true;
