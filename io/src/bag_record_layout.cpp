@@ -143,6 +143,22 @@ void requireBagRecordLayout(const std::string& path) {
     if (r.op == kConnection) bag.fields(r.data_offset, bag.read(r.data_offset, r.data_length));
   };
 
+  // rosbag knows the connections the index (from index_pos on) declares; an index data record of another
+  // connection made it dereference a null connection (a fuzz finding: SEGV logging an entry's invalid time).
+  const Record& header = records.front();
+  const std::uint64_t index_at = field<std::uint64_t>(bag, header, "index_pos");
+  const auto index = op_at.find(index_at);
+  if (index_at != 0 && index == op_at.end())
+    bag.fail(header.offset, "the index position " + std::to_string(index_at) + " is not the start of a record");
+  std::set<std::uint32_t> declared;
+  for (const Record& r : records)
+    if (r.op == kConnection && r.offset >= index_at) declared.insert(field<std::uint32_t>(bag, r, "conn"));
+  const auto requireDeclared = [&](std::uint32_t connection, std::uint64_t at, const char* what) {
+    if (index_at != 0 && !declared.count(connection))
+      bag.fail(at, std::string(what) + " of connection " + std::to_string(connection) +
+                       ", which the bag's index does not declare");
+  };
+
   // The chunk an index data record refers to is the last one before it: its stated size, and for an
   // uncompressed chunk the offsets (within its data) where message records start.
   std::uint64_t chunk_size = 0;
@@ -176,6 +192,7 @@ void requireBagRecordLayout(const std::string& path) {
       // rosbag reads each message where its index entry (time, then offset in the chunk) says, unchecked
       // (a fuzz finding: an entry past its chunk made rosbag read far outside its buffer, SEGV).
       const std::uint32_t count = field<std::uint32_t>(bag, r, "count");
+      requireDeclared(field<std::uint32_t>(bag, r, "conn"), r.offset, "index data");
       if (r.data_length != 12ull * count)
         bag.fail(r.offset, "index data whose length is not 12 bytes per entry of its count");
       if (!chunk_seen) bag.fail(r.offset, "index data before any chunk");
@@ -188,8 +205,15 @@ void requireBagRecordLayout(const std::string& path) {
                                                " of its chunk, where no message starts");
       }
     } else if (r.op == kChunkInfo) {
-      if (r.data_length != 8ull * field<std::uint32_t>(bag, r, "count"))
+      const std::uint32_t count = field<std::uint32_t>(bag, r, "count");
+      if (r.data_length != 8ull * count)
         bag.fail(r.offset, "chunk info whose length is not 8 bytes per connection of its count");
+      const std::string counts = bag.read(r.data_offset, r.data_length);
+      for (std::uint32_t k = 0; k < count; ++k) {
+        std::uint32_t connection = 0;
+        std::memcpy(&connection, counts.data() + 8 * k, 4);
+        requireDeclared(connection, r.data_offset + 8 * k, "chunk info counting messages");
+      }
       const std::uint64_t chunk_at = field<std::uint64_t>(bag, r, "chunk_pos");
       const auto chunk = op_at.find(chunk_at);
       if (chunk == op_at.end() || chunk->second != kChunk)
@@ -197,12 +221,7 @@ void requireBagRecordLayout(const std::string& path) {
     }
   }
 
-  const Record& header = records.front();
-  const std::uint64_t index_at = field<std::uint64_t>(bag, header, "index_pos");
   if (index_at == 0) return;  // an unindexed bag: rosbag says so itself
-  const auto index = op_at.find(index_at);
-  if (index == op_at.end()) bag.fail(header.offset, "the index position " + std::to_string(index_at) +
-                                                        " is not the start of a record");
   std::uint64_t connections = 0, chunk_infos = 0;
   for (auto it = index; it != op_at.end(); ++it) {
     connections += it->second == kConnection;

@@ -116,12 +116,15 @@ TEST(RosbagScans, FuzzFindingsInsideRosbagAreRefusedWithTheirPlace) {
   // rosbag_storage: an index entry's offset past its chunk (SEGV in Bag::readHeaderFromBuffer), and a field
   // length in a connection record's data, which rosbag parses as a header unchecked (heap-buffer-overflow in
   // ros::Header::parse); and, read by next(), a LaserScan whose ranges count (10^9) ROS allocates before it
-  // checks the bytes are there (4 GB cleared: a timeout).
+  // checks the bytes are there (4 GB cleared: a timeout); and index data of a connection the index does not
+  // declare, whose entry of an invalid time rosbag logs through a null connection (SEGV).
   const std::string corpus = std::string(POLARSCAN_DATA_DIR) + "/../test/fuzz/corpus/rosbag_scans/";
   const std::pair<const char*, const char*> findings[] = {
       {"finding-index-entry-past-chunk", "of its chunk, where no message starts"},
       {"finding-connection-data-field-length", "at byte 7759, a header field of 395408 bytes in a block of 2269"},
-      {"finding-laserscan-range-count", "a LaserScan stating more ranges than its message holds"}};
+      {"finding-laserscan-range-count", "a LaserScan stating more ranges than its message holds"},
+      {"finding-index-data-of-undeclared-connection",
+       "at byte 7486, index data of connection 0, which the bag's index does not declare"}};
   for (const auto& [name, expected] : findings) {
     const std::string finding = corpus + name;
     ASSERT_TRUE(std::ifstream(finding).good()) << finding;
