@@ -12,7 +12,7 @@ if(POLARSCAN_WITH_ROSBAG)
     /usr/include/pluginlib /usr/include/class_loader /usr/include/rcpputils /usr/include/rcutils
     /usr/include/ament_index_cpp)
   target_link_libraries(polarscan_io_rosbag PRIVATE
-    rosbag_storage roscpp_serialization rostime cpp_common console_bridge)
+    rosbag_storage roscpp_serialization rostime cpp_common console_bridge roslz4 bz2)
 endif()
 
 # Developer tool that extracted data/mit-csail/pairs (not installed).

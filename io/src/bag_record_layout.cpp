@@ -5,7 +5,11 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <utility>
 #include <vector>
+
+#include <bzlib.h>
+#include <roslz4/lz4s.h>
 
 #include <polarscan/io/format_error.h>
 
@@ -29,6 +33,7 @@ struct Record {
   std::uint64_t data_length = 0;
 };
 
+/** \brief Reads the records of a bag file, or of a block of it in memory (a decompressed chunk). */
 class BagWalker {
  public:
   explicit BagWalker(const std::string& path) : path_(path), in_(path, std::ios::binary) {
@@ -36,14 +41,21 @@ class BagWalker {
     in_.seekg(0, std::ios::end);
     file_size_ = static_cast<std::uint64_t>(in_.tellg());
   }
+  /** \brief The block `bytes` of the bag at `path`; `where` names it in the messages. */
+  BagWalker(const std::string& path, std::string bytes, std::string where)
+      : path_(path), where_(std::move(where)), block_(std::move(bytes)), in_memory_(true), file_size_(block_.size()) {}
 
   std::uint64_t fileSize() const { return file_size_; }
 
   [[noreturn]] void fail(std::uint64_t offset, const std::string& what) const {
-    throw FormatError(path_, 0, "not a readable ROS 1 bag: at byte " + std::to_string(offset) + ", " + what);
+    throw FormatError(path_, 0, "not a readable ROS 1 bag: " + where_ + "at byte " + std::to_string(offset) + ", " + what);
   }
 
   std::string read(std::uint64_t at, std::uint64_t length) {
+    if (in_memory_) {
+      if (at > block_.size() || length > block_.size() - at) fail(at, "the chunk ends inside a record");
+      return block_.substr(at, length);
+    }
     std::string bytes(length, '\0');
     in_.clear();
     in_.seekg(static_cast<std::streamoff>(at));
@@ -111,6 +123,9 @@ class BagWalker {
 
  private:
   std::string path_;
+  std::string where_;  ///< empty for the file itself
+  std::string block_;
+  bool in_memory_ = false;
   std::ifstream in_;
   std::uint64_t file_size_ = 0;
 };
@@ -127,6 +142,25 @@ Unsigned field(const BagWalker& bag, const Record& r, const char* name) {
   return value;
 }
 
+/** \brief The data of the compressed chunk `r` (bz2 or lz4, as rosbag writes them), decompressed: exactly the
+  * `size` bytes it states. */
+std::string decompressedChunk(BagWalker& bag, const Record& r, const std::string& compression, std::uint32_t size) {
+  std::string in = bag.read(r.data_offset, r.data_length);
+  std::string out(size, '\0');
+  unsigned int length = size;
+  bool ok = false;
+  if (compression == "bz2")
+    ok = BZ2_bzBuffToBuffDecompress(&out[0], &length, &in[0], static_cast<unsigned int>(in.size()), 0, 0) == BZ_OK;
+  else if (compression == "lz4")
+    ok = roslz4_buffToBuffDecompress(&in[0], static_cast<unsigned int>(in.size()), &out[0], &length) == ROSLZ4_OK;
+  else
+    bag.fail(r.offset, "a chunk of unknown compression '" + compression + "'");
+  if (!ok || length != size)
+    bag.fail(r.data_offset, "a " + compression + " chunk that does not decompress to the " + std::to_string(size) +
+                                " bytes it states");
+  return out;
+}
+
 }  // namespace
 
 void requireBagRecordLayout(const std::string& path) {
@@ -139,8 +173,8 @@ void requireBagRecordLayout(const std::string& path) {
   if (records.empty() || records.front().op != kBagHeader) bag.fail(version_length, "the first record is no bag header");
   std::map<std::uint64_t, std::uint8_t> op_at;  // record start -> its kind
   for (const Record& r : records) op_at[r.offset] = r.op;
-  const auto requireConnectionData = [&bag](const Record& r) {
-    if (r.op == kConnection) bag.fields(r.data_offset, bag.read(r.data_offset, r.data_length));
+  const auto requireConnectionData = [](BagWalker& walker, const Record& r) {
+    if (r.op == kConnection) walker.fields(r.data_offset, walker.read(r.data_offset, r.data_length));
   };
 
   // rosbag knows the connections the index (from index_pos on) declares; an index data record of another
@@ -159,34 +193,43 @@ void requireBagRecordLayout(const std::string& path) {
                        ", which the bag's index does not declare");
   };
 
-  // The chunk an index data record refers to is the last one before it: its stated size, and for an
-  // uncompressed chunk the offsets (within its data) where message records start.
+  // The chunk an index data record refers to is the last one before it: its stated size, and the offsets
+  // (within its data, decompressed) where message records start.
   std::uint64_t chunk_size = 0;
-  bool chunk_seen = false, chunk_uncompressed = false;
+  bool chunk_seen = false;
   std::set<std::uint64_t> message_offsets;
+  // Inside a chunk, [begin, end) of `walker`: only messages and connections, each within the chunk.
+  const auto requireChunkRecords = [&](BagWalker& walker, std::uint64_t begin, std::uint64_t end) {
+    for (const Record& inner : walker.records(begin, end)) {
+      if (inner.op != kMessageData && inner.op != kConnection)
+        walker.fail(inner.offset, "a record of op " + std::to_string(inner.op) + " inside a chunk");
+      if (inner.op == kMessageData) message_offsets.insert(inner.offset - begin);
+      requireConnectionData(walker, inner);
+    }
+  };
   for (const Record& r : records) {
-    requireConnectionData(r);
+    requireConnectionData(bag, r);
     if (r.op == kChunk) {
       const auto compression = r.fields.find("compression");
       if (compression == r.fields.end()) bag.fail(r.offset, "a chunk without its 'compression' field");
       const std::uint32_t size = field<std::uint32_t>(bag, r, "size");
       chunk_seen = true;
       chunk_size = size;
-      chunk_uncompressed = compression->second == "none";
       message_offsets.clear();
-      if (chunk_uncompressed) {
+      if (compression->second == "none") {
         if (size != r.data_length)
           bag.fail(r.offset, "an uncompressed chunk states " + std::to_string(size) + " bytes and holds " +
                                  std::to_string(r.data_length));
-        for (const Record& inner : bag.records(r.data_offset, r.data_offset + r.data_length)) {
-          if (inner.op != kMessageData && inner.op != kConnection)
-            bag.fail(inner.offset, "a record of op " + std::to_string(inner.op) + " inside a chunk");
-          if (inner.op == kMessageData) message_offsets.insert(inner.offset - r.data_offset);
-          requireConnectionData(inner);
-        }
-      } else if (size > kMaxBagChunkBytes) {
-        bag.fail(r.offset, "a chunk states " + std::to_string(size) + " bytes uncompressed, more than the " +
-                               std::to_string(kMaxBagChunkBytes) + " polarscan reads");
+        requireChunkRecords(bag, r.data_offset, r.data_offset + r.data_length);
+      } else {
+        // rosbag reads the records of a decompressed chunk as unchecked as those of the file.
+        if (size > kMaxBagChunkBytes)
+          bag.fail(r.offset, "a chunk states " + std::to_string(size) + " bytes uncompressed, more than the " +
+                                 std::to_string(kMaxBagChunkBytes) + " polarscan reads");
+        BagWalker chunk(path, decompressedChunk(bag, r, compression->second, size),
+                        "in the " + compression->second + " chunk at byte " + std::to_string(r.offset) +
+                            ", decompressed, ");
+        requireChunkRecords(chunk, 0, size);
       }
     } else if (r.op == kIndexData) {
       // rosbag reads each message where its index entry (time, then offset in the chunk) says, unchecked
@@ -200,7 +243,7 @@ void requireBagRecordLayout(const std::string& path) {
       for (std::uint32_t k = 0; k < count; ++k) {
         std::uint32_t offset = 0;
         std::memcpy(&offset, entries.data() + 12 * k + 8, 4);
-        if (offset >= chunk_size || (chunk_uncompressed && !message_offsets.count(offset)))
+        if (offset >= chunk_size || !message_offsets.count(offset))
           bag.fail(r.data_offset + 12 * k, "an index entry pointing at byte " + std::to_string(offset) +
                                                " of its chunk, where no message starts");
       }

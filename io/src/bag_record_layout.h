@@ -19,11 +19,11 @@ constexpr unsigned long long kMaxBagChunkBytes = 256ull << 20;
   * and data length, and every header field, within the file; the bag header's index position, and the
   * position of every chunk its chunk-info records name, at the start of a record of the right kind; at
   * least as many connection and chunk-info records after the index position as the bag header counts;
-  * an uncompressed ("none") chunk's stated size equal to its data, and, inside it, every record within
-  * the chunk; a compressed chunk's stated size at most kMaxBagChunkBytes; index and chunk-info data of
-  * the length their counts say; every index entry pointing inside the chunk before it, and for an
-  * uncompressed chunk at the start of one of its message records. The records inside a compressed chunk
-  * are left to rosbag (checking them would mean decompressing every chunk twice).
+  * an uncompressed ("none") chunk's stated size equal to its data; a compressed one (bz2, lz4) at most
+  * kMaxBagChunkBytes, decompressing to exactly that size (so each compressed chunk is decompressed twice,
+  * here and by rosbag); inside every chunk, only message and connection records, each within the chunk;
+  * index and chunk-info data of the length their counts say, of connections the index declares; every
+  * index entry pointing at the start of a message record of the chunk before it.
   * \throws FormatError naming `path` and the byte offset of the first violation. */
 void requireBagRecordLayout(const std::string& path);
 

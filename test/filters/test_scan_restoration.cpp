@@ -148,8 +148,11 @@ LegRestoration restoreLegs(const LegCase& c, Interpolation interpolation) {
     const std::vector<std::size_t> beams = legBeams(person, simulation::castScan(person, simulation::Pose2{}, clean));
     if (!beams.empty()) std::fill(within_person.begin() + beams.front(), within_person.begin() + beams.back() + 1, 1);
   }
-  for (std::size_t i = 0; i < scan.ranges.size(); ++i)
-    if (d.restored[i]) EXPECT_TRUE(within_person[i]) << c.name << ": beam " << i << " restored, no person there";
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    if (d.restored[i]) {
+      EXPECT_TRUE(within_person[i]) << c.name << ": beam " << i << " restored, no person there";
+    }
+  }
 
   ScanPoints points(in->size());
   for (std::size_t i = 0; i < in->size(); ++i) points[i] = Eigen::Vector2d((*in)[i].x, (*in)[i].y);
@@ -191,7 +194,9 @@ TEST(ScanRestorationLegs, EveryInterpolationPutsTheHiddenWallBackOnTheLegBeams) 
       std::cout << "[ legs ] " << c.name << ", " << toString(i) << ": worst " << r.worst * 100 << " cm, limit "
                 << r.bound * 100 << " cm\n";
       EXPECT_LE(r.worst, r.bound) << c.name << ", " << toString(i);
-      if (c.noise == 0.0) EXPECT_LE(r.bound, 4e-6) << c.name << ", " << toString(i);  // rounding alone
+      if (c.noise == 0.0) {
+        EXPECT_LE(r.bound, 4e-6) << c.name << ", " << toString(i);  // rounding alone
+      }
     }
 }
 

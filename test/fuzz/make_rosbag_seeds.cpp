@@ -1,5 +1,5 @@
 // Writes the seed bags of fuzz_rosbag_scans: a few small sensor_msgs/LaserScan messages on /scan (plus
-// an odometry-like topic that is not a LaserScan), uncompressed and LZ4-compressed.
+// an odometry-like topic that is not a LaserScan), uncompressed, LZ4- and BZ2-compressed.
 #include <cmath>
 #include <limits>
 #include <string>
@@ -38,5 +38,6 @@ int main(int argc, char** argv) {
   const std::string dir = argv[1];
   writeBag(dir + "/three_scans.bag", rosbag::compression::Uncompressed);
   writeBag(dir + "/three_scans_lz4.bag", rosbag::compression::LZ4);
+  writeBag(dir + "/three_scans_bz2.bag", rosbag::compression::BZ2);
   return 0;
 }

@@ -4,6 +4,8 @@
 #include <utility>
 
 #include <gtest/gtest.h>
+#include <rosbag/bag.h>
+#include <sensor_msgs/LaserScan.h>
 
 #include <polarscan/io/rosbag_scans.h>
 
@@ -14,6 +16,29 @@ using namespace polarscan;
 
 namespace {
 std::string demoBag() { return polarscan_io_test::sharedData("leg_tracker_people/demo_stationary_simple_environment.bag"); }
+
+/** \brief `count` LaserScans of 181 beams on /scan, the i-th at range 1 + 0.01 i, written by rosbag. */
+void writeScanBag(const std::string& path, rosbag::compression::CompressionType compression, int count) {
+  rosbag::Bag bag(path, rosbag::bagmode::Write);
+  bag.setCompression(compression);
+  for (int i = 0; i < count; ++i) {
+    sensor_msgs::LaserScan m;
+    m.header.stamp = ros::Time(100 + i, 0);
+    m.angle_min = static_cast<float>(-M_PI / 2);
+    m.angle_max = static_cast<float>(M_PI / 2);
+    m.angle_increment = static_cast<float>(M_PI / 180);
+    m.range_min = 0.1f;
+    m.range_max = 30.0f;
+    m.ranges.assign(181, 1.0f + 0.01f * static_cast<float>(i));
+    bag.write("/scan", m.header.stamp, m);
+  }
+  bag.close();
+}
+
+std::string readBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
 }  // namespace
 
 TEST(RosbagScans, StreamsTheLaserScansOfATopic) {
@@ -44,6 +69,41 @@ TEST(RosbagScans, StreamsTheLaserScansOfATopic) {
     for (float r : scan.ranges) n += scan.isReturn(r);
     return n;
   }());
+}
+
+TEST(RosbagScans, CompressedBagsAreReadAndACorruptChunkIsRefused) {
+  for (const auto& [compression, name] : {std::pair{rosbag::compression::BZ2, "bz2"}, std::pair{rosbag::compression::LZ4, "lz4"}}) {
+    SCOPED_TRACE(name);
+    polarscan_io_test::TempFile file(".bag");
+    writeScanBag(file.path(), compression, 20);
+    {
+      io::RosbagScanReader reader(file.path(), "/scan");
+      io::LaserScan scan;
+      int i = 0;
+      for (; reader.next(scan); ++i) {
+        ASSERT_EQ(scan.ranges.size(), 181u);
+        EXPECT_FLOAT_EQ(scan.ranges[90], 1.0f + 0.01f * static_cast<float>(i));
+      }
+      EXPECT_EQ(i, 20);
+    }
+    // Bytes in the middle of the compressed data changed (a damaged file): the chunk does not decompress to
+    // its size, or its records break; either way the reader says where, before rosbag reads them.
+    std::string bytes = readBytes(file.path());
+    const std::size_t chunk = bytes.find(std::string("compression=") + name);
+    ASSERT_NE(chunk, std::string::npos);
+    for (std::size_t k = 0; k < 16; ++k) bytes[chunk + 200 + k] = static_cast<char>(~bytes[chunk + 200 + k]);
+    file.write(bytes);
+    try {
+      io::RosbagScanReader reader(file.path(), "/scan");
+      io::LaserScan scan;
+      while (reader.next(scan)) {
+      }
+      ADD_FAILURE() << "expected FormatError";
+    } catch (const io::FormatError& e) {
+      EXPECT_EQ(e.file(), file.path());
+      EXPECT_NE(std::string(e.what()).find(name + std::string(" chunk")), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(RosbagScans, MissingTopicListsTheLaserScanTopics) {
