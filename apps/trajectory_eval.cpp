@@ -39,7 +39,7 @@ void printStatistics(const char* label, const slam::ErrorStatistics& s) {
 }
 
 /** \brief The map consistency of `trajectory` and of the chained local relations on the chain's scans. */
-void printConsistency(const CommandLine& cl, const slam::Trajectory& trajectory, const std::string& path,
+void printConsistency(const CommandLine& cl, const slam::Trajectory& trajectory,
                       const std::vector<io::Relation>& relations) {
   const std::string file = cl.get<std::string>("consistency");
   requireInputFile(file, "--consistency");
@@ -77,7 +77,6 @@ void printConsistency(const CommandLine& cl, const slam::Trajectory& trajectory,
                 100.0 * static_cast<double>(m.matched) / static_cast<double>(std::max<std::size_t>(m.returns, 1)),
                 1000.0 * m.mean_shift_translation, m.mean_shift_rotation * 180.0 / M_PI, m.refined);
   }
-  (void)path;
 }
 
 int relations(const CommandLine& cl, const slam::Trajectory& trajectory, const std::string& path) {
@@ -102,15 +101,13 @@ int relations(const CommandLine& cl, const slam::Trajectory& trajectory, const s
   printStatistics("relations", r.statistics);
   // The local relations (scans at most 2 s apart, as evaluation::relationPairs) and the long ones.
   std::vector<evaluation::PoseError> local, far;
-  std::size_t e = 0;
-  for (const io::Relation& relation : all) {
-    if (io::findNearestTimestamp(trajectory.times, relation.t1) < 0 || io::findNearestTimestamp(trajectory.times, relation.t2) < 0)
-      continue;
-    (std::abs(relation.t2 - relation.t1) <= 2.0 ? local : far).push_back(r.errors[e++]);
+  for (std::size_t e = 0; e < r.errors.size(); ++e) {
+    const io::Relation& relation = all[r.relation_index[e]];
+    (std::abs(relation.t2 - relation.t1) <= 2.0 ? local : far).push_back(r.errors[e]);
   }
   printStatistics("local", slam::errorStatistics(local));
   printStatistics("long", slam::errorStatistics(far));
-  if (cl.has("consistency")) printConsistency(cl, trajectory, path, all);
+  if (cl.has("consistency")) printConsistency(cl, trajectory, all);
   return kExitOk;
 }
 

@@ -136,7 +136,10 @@ bool LoopClosureDetector::verify(const std::vector<Keyframe>& keyframes, std::si
       continue;
     }
     const double t = config_.min_sigma_translation, r = config_.min_sigma_rotation;
-    Eigen::Matrix3d match_covariance = m.covariance + Eigen::Vector3d(t * t, t * t, r * r).asDiagonal().toDenseMatrix();
+    const auto floored = [&](const Eigen::Matrix3d& c) -> Eigen::Matrix3d {
+      return c + Eigen::Vector3d(t * t, t * t, r * r).asDiagonal().toDenseMatrix();
+    };
+    Eigen::Matrix3d match_covariance = floored(m.covariance);
     Eigen::Vector3d e = m.pose - guess;
     e.z() = wrapAngle(e.z());
     const double d2 = e.dot((accumulated + match_covariance).ldlt().solve(e));
@@ -146,7 +149,7 @@ bool LoopClosureDetector::verify(const std::vector<Keyframe>& keyframes, std::si
     }
     if (config_.refinement_keyframes > 0 && !current.points.empty() && refine(keyframes, from, to, guess, m)) {
       ++stats_.refined;
-      match_covariance = m.covariance + Eigen::Vector3d(t * t, t * t, r * r).asDiagonal().toDenseMatrix();
+      match_covariance = floored(m.covariance);
     }
     closure.constraint = {from, to, m.pose, match_covariance, true};
     closure.mean_residual = m.mean_residual;

@@ -36,7 +36,8 @@ ErrorStatistics errorStatistics(const std::vector<evaluation::PoseError>& errors
 RelationEvaluation evaluateRelations(const Trajectory& trajectory, const std::vector<io::Relation>& relations,
                                      double tolerance) {
   RelationEvaluation out;
-  for (const io::Relation& r : relations) {
+  for (std::size_t k = 0; k < relations.size(); ++k) {
+    const io::Relation& r = relations[k];
     const long i1 = io::findNearestTimestamp(trajectory.times, r.t1, tolerance);
     const long i2 = io::findNearestTimestamp(trajectory.times, r.t2, tolerance);
     if (i1 < 0 || i2 < 0) {
@@ -45,6 +46,7 @@ RelationEvaluation evaluateRelations(const Trajectory& trajectory, const std::ve
     }
     const Pose2 estimate = between(trajectory.poses[i1], trajectory.poses[i2]);
     out.errors.push_back(evaluation::poseError(estimate, Pose2(r.x, r.y, r.yaw)));
+    out.relation_index.push_back(k);
   }
   out.statistics = errorStatistics(out.errors);
   return out;

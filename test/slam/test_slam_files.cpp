@@ -103,8 +103,9 @@ TEST(TrajectoryMetrics, AteIgnoresARigidMotionAndRelationsMatchByTime) {
   r.yaw = truth.z() + 0.01;
   io::Relation missing = r;
   missing.t2 = 101.6;
-  const RelationEvaluation e = evaluateRelations(t, {r, missing});
+  const RelationEvaluation e = evaluateRelations(t, {missing, r});
   ASSERT_EQ(e.errors.size(), 1u);
+  EXPECT_EQ(e.relation_index, std::vector<std::size_t>{1}) << "the error is the second relation's";
   EXPECT_EQ(e.missing, 1u);
   EXPECT_NEAR(e.statistics.mean_rotation, 0.01, 1e-9);
   EXPECT_NEAR(e.statistics.mean_translation, 0.05, 1e-9);  // |(0.03, -0.04)|

@@ -28,6 +28,7 @@ ErrorStatistics errorStatistics(const std::vector<evaluation::PoseError>& errors
   * pose between(p(t1), p(t2)) against the relation. */
 struct RelationEvaluation {
   std::vector<evaluation::PoseError> errors;  ///< in the relations' order (found ones only)
+  std::vector<std::size_t> relation_index;     ///< the relation of each error (index into `relations`)
   std::size_t missing = 0;                    ///< relations with a time not in the trajectory
   ErrorStatistics statistics;
 };
