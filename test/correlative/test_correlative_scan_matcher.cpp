@@ -1,0 +1,109 @@
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <polarscan/correlative/correlative_scan_matcher.h>
+#include <polarscan/simulation/ray_caster.h>
+
+namespace polarscan {
+namespace {
+
+/** An L-shaped room with a pillar: no symmetry a match could flip to. */
+simulation::Scene lRoom() {
+  simulation::Scene scene;
+  const std::vector<Eigen::Vector2d> corners{{-4, -3}, {6, -3}, {6, 1}, {2, 1}, {2, 5}, {-4, 5}};
+  for (std::size_t i = 0; i < corners.size(); ++i)
+    scene.walls.push_back({corners[i], corners[(i + 1) % corners.size()]});
+  scene.discs.push_back({{-1.5, 2.5}, 0.3});
+  scene.walls.push_back({{3.5, -3}, {3.5, -2}});  // a cabinet's side
+  return scene;
+}
+
+std::vector<Eigen::Vector2d> returns(const simulation::Scene& scene, const simulation::Pose2& pose, unsigned seed) {
+  simulation::RangeSensor sensor = simulation::RangeSensor::fromModel(SensorModel::kSickLms200_181, 0.01);
+  sensor.range_max = 30.0;
+  std::mt19937 rng(seed);
+  const PolarScan scan = simulation::castScan(scene, pose, sensor, &rng);
+  std::vector<Eigen::Vector2d> points;
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i)
+    if (std::isfinite(scan.ranges[i]))
+      points.emplace_back(scan.ranges[i] * std::cos(scan.geometry.bearing(i)), scan.ranges[i] * std::sin(scan.geometry.bearing(i)));
+  return points;
+}
+
+TEST(CorrelativeScanMatcher, FindsAPoseFarOutsideALocalMatchersBasin) {
+  const simulation::Scene scene = lRoom();
+  CorrelativeScanMatcher matcher;
+  matcher.setReference({{returns(scene, {0.0, 0.0, 0.0}, 1), Eigen::Vector3d::Zero()}});
+  // 1.5 m and 25 deg from the guess: PSM and ICP converge from about 0.5 m.
+  const simulation::Pose2 truth{1.2, -0.9, 25.0 * M_PI / 180.0};
+  SearchWindow window;
+  window.x = window.y = 2.0;
+  window.theta = 35.0 * M_PI / 180.0;
+  const CorrelativeMatch m = matcher.match(returns(scene, truth, 2), Eigen::Vector3d::Zero(), window);
+  ASSERT_TRUE(m.converged) << m.message;
+  EXPECT_LT(std::hypot(m.pose.x() - truth.x, m.pose.y() - truth.y), 0.1);  // two cells
+  EXPECT_LT(std::abs(m.pose.z() - truth.theta), 1.0 * M_PI / 180.0);
+  EXPECT_GT(m.score, 0.5);
+}
+
+TEST(CorrelativeScanMatcher, BranchAndBoundFindsTheExhaustiveOptimum) {
+  // Depth 1 scores every pose of the window; deeper pyramids must reach the same best pose and score.
+  const simulation::Scene scene = lRoom();
+  const std::vector<PlacedScan> reference{{returns(scene, {0.0, 0.0, 0.0}, 3), Eigen::Vector3d::Zero()},
+                                          {returns(scene, {0.5, 1.0, 0.3}, 4), Eigen::Vector3d(0.5, 1.0, 0.3)}};
+  const std::vector<Eigen::Vector2d> current = returns(scene, {0.4, 0.3, -0.1}, 5);
+  SearchWindow window;
+  window.x = 0.8;
+  window.y = 0.6;
+  window.theta = 0.2;
+  CorrelativeMatcherConfig config;
+  config.translation_penalty = 0.05;  // the bounds must hold with the penalty too
+  config.rotation_penalty = 0.05;
+  config.depth = 1;
+  CorrelativeScanMatcher exhaustive(config);
+  exhaustive.setReference(reference);
+  const CorrelativeMatch all = exhaustive.match(current, Eigen::Vector3d::Zero(), window);
+  ASSERT_TRUE(all.converged) << all.message;
+  for (int depth : {3, 6}) {
+    config.depth = depth;
+    CorrelativeScanMatcher bb(config);
+    bb.setReference(reference);
+    const CorrelativeMatch m = bb.match(current, Eigen::Vector3d::Zero(), window);
+    ASSERT_TRUE(m.converged) << m.message;
+    EXPECT_DOUBLE_EQ(m.score, all.score) << "depth " << depth;
+    EXPECT_LT((m.pose - all.pose).norm(), 1e-9) << "depth " << depth;
+    EXPECT_LT(m.evaluated, all.evaluated / 4) << "depth " << depth << " pruned nothing";
+  }
+}
+
+TEST(CorrelativeScanMatcher, SaysWhyItFailed) {
+  const simulation::Scene scene = lRoom();
+  const std::vector<Eigen::Vector2d> scan = returns(scene, {0.0, 0.0, 0.0}, 6);
+  CorrelativeMatcherConfig config;
+  CorrelativeScanMatcher matcher(config);
+  CorrelativeMatch m = matcher.match(scan, Eigen::Vector3d::Zero(), SearchWindow());
+  EXPECT_FALSE(m.converged);
+  EXPECT_NE(m.message.find("without a reference"), std::string::npos) << m.message;
+
+  matcher.setReference({{scan, Eigen::Vector3d::Zero()}});
+  m = matcher.match(scan, Eigen::Vector3d(NAN, 0.0, 0.0), SearchWindow());
+  EXPECT_FALSE(m.converged);
+  EXPECT_TRUE(m.pose.allFinite());
+  EXPECT_NE(m.message.find("non-finite guess"), std::string::npos) << m.message;
+
+  // The scan placed far outside the grid: nothing scores min_score.
+  m = matcher.match(scan, Eigen::Vector3d(100.0, 0.0, 0.0), SearchWindow());
+  EXPECT_FALSE(m.converged);
+  EXPECT_EQ(m.pose, Eigen::Vector3d(100.0, 0.0, 0.0));
+  EXPECT_NE(m.message.find("no pose within the window"), std::string::npos) << m.message;
+
+  EXPECT_FALSE(matcher.match({}, Eigen::Vector3d::Zero(), SearchWindow()).converged);
+  config.depth = 0;
+  EXPECT_THROW(CorrelativeScanMatcher{config}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace polarscan
