@@ -6,4 +6,5 @@ polarscan_add_library(correlative
     src/probability_grid.cpp
     src/max_grid_pyramid.cpp
     src/correlative_scan_matcher.cpp
-  DEPENDS polarscan::registration Eigen3::Eigen)
+    src/correlative_scan_matching.cpp
+  DEPENDS polarscan::registration pcl_registration pcl_common Eigen3::Eigen)

@@ -13,7 +13,8 @@ polarscan_add_library(slam
     src/scan_refinement.cpp
     src/scan_deskew.cpp
     src/map_consistency.cpp
-  DEPENDS polarscan::robust polarscan::registration Eigen3::Eigen)
+    src/wide_basin.cpp
+  DEPENDS polarscan::robust polarscan::correlative polarscan::registration Eigen3::Eigen)
 target_link_libraries(polarscan_slam PRIVATE Ceres::ceres)
 
 # polarscan::slam_io: the file side of SLAM, above io and evaluation: scans from CARMEN logs, Radish keyframe

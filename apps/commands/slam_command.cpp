@@ -51,7 +51,12 @@ void addInputOptions(CommandLine& cl) {
        "outvoted and the odometry stands [chi^2, 2 dof]; inf: never")
       ("refine-keyframes", po::value<std::size_t>()->default_value(5),
        "refine every match against a local map of this many keyframes (point-to-line; 0: PSM alone)")
+      ("no-wide-basin", po::bool_switch(),
+       "start PSM from the motion prior, without the correlative search against the last keyframes")
       ("map-resolution", po::value<double>()->default_value(0.05), "occupancy grid cell [m]")
+      ("reference-map", po::bool_switch(),
+       "slam: also draw reference_map.{pgm,yaml,png,svg} from the log's reference poses (a keyframe log's "
+       "GMapping-corrected poses), with the same grid writer")
       ("quiet", po::bool_switch(), "no summary on stdout");
   addScanTimingOption(cl);
   addMatcherOptions(cl);
@@ -106,11 +111,13 @@ slam::SlamConfig slamConfig(const CommandLine& cl, bool closures) {
   config.odometry.fuse_odometry = !cl.get<bool>("no-odometry-fusion");
   config.odometry.match_outlier_gate = cl.get<double>("match-outlier-gate");
   config.odometry.refinement_keyframes = cl.get<std::size_t>("refine-keyframes");
+  config.odometry.wide_basin.enabled = !cl.get<bool>("no-wide-basin");
   config.odometry.timing = scanTimingOption(cl);
   if (closures) {
     config.loop_closure.search_radius = cl.get<double>("search-radius");
     config.loop_closure.max_search_radius = std::max(config.loop_closure.max_search_radius, config.loop_closure.search_radius);
     config.loop_closure.max_candidates = cl.get<std::size_t>("max-candidates");
+    config.loop_closure.guess_search_sigma = cl.get<double>("closure-search-sigma");
   }
   try {
     config.validate();
@@ -136,39 +143,59 @@ slam::Trajectory timed(const slam::ScanLog& log, const std::vector<slam::Pose2>&
   return t;
 }
 
-/** \brief map.pgm + map.yaml, map.png, map.svg (occupied cells, trajectory, accepted closures). */
-void writeMaps(const std::string& dir, const CommandLine& cl, const slam::Slam& slam) {
+/** \brief NAME.pgm + NAME.yaml, NAME.png, NAME.svg of `scans` at `poses`: occupied cells, the trajectory `path`
+  * and the closures (pairs of positions). */
+void writeMaps(const std::string& dir, const std::string& name, const CommandLine& cl,
+               const std::vector<PolarScan>& scans, const std::vector<slam::Pose2>& poses,
+               const std::vector<slam::Pose2>& path,
+               const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& closures) {
   slam::OccupancyGridConfig grid_config;
   grid_config.resolution = cl.get<double>("map-resolution");
+  slam::OccupancyGrid grid(grid_config);
+  grid.build(scans, poses);
+  slam::writeMapPgm(dir + "/" + name + ".pgm", grid);
+  slam::writeMapYaml(dir + "/" + name + ".yaml", name + ".pgm", grid);
+  slam::writeMapPng(dir + "/" + name + ".png", grid);
+
+  std::vector<Eigen::Vector2d> occupied, positions;
+  const int stride = std::max(1, static_cast<int>(std::lround(0.1 / grid.resolution())));
+  for (int y = 0; y < grid.height(); y += stride)
+    for (int x = 0; x < grid.width(); x += stride)
+      if (grid.observed(x, y) && grid.probability(x, y) > 0.65)
+        occupied.push_back(grid.origin() + grid.resolution() * Eigen::Vector2d(x + 0.5, y + 0.5));
+  for (const slam::Pose2& p : path) positions.push_back(p.head<2>());
+  std::vector<Eigen::Vector2d> all = occupied;
+  all.insert(all.end(), positions.begin(), positions.end());
+  SvgCanvas svg = SvgCanvas::fitting(all, 1.0, 20.0);
+  svg.grid(5.0);
+  for (const auto& p : occupied) svg.dot(p, 0.8, "#333");
+  svg.polyline(positions, "#1f77b4", 1.5);
+  for (const auto& c : closures) svg.line(c.first, c.second, kHighlightColour, 0.8);
+  svg.caption(10, 16, "occupied cells (grey), trajectory (blue), accepted loop closures (red); grid 5 m");
+  svg.save(dir + "/" + name + ".svg");
+}
+
+/** \brief The SLAM map (map.*) from the optimised keyframes; with --reference-map also reference_map.* from
+  * the log's reference poses of every scan (GMapping's corrected poses of a keyframe log), same writer. */
+void writeMaps(const std::string& dir, const CommandLine& cl, const slam::Slam& slam, const slam::ScanLog& log) {
   std::vector<PolarScan> scans;
   std::vector<slam::Pose2> poses;
   for (const slam::Keyframe& k : slam.keyframes()) {
     scans.push_back(k.scan);
     poses.push_back(k.pose);
   }
-  slam::OccupancyGrid grid(grid_config);
-  grid.build(scans, poses);
-  slam::writeMapPgm(dir + "/map.pgm", grid);
-  slam::writeMapYaml(dir + "/map.yaml", "map.pgm", grid);
-  slam::writeMapPng(dir + "/map.png", grid);
-
-  std::vector<Eigen::Vector2d> occupied, path;
-  const int stride = std::max(1, static_cast<int>(std::lround(0.1 / grid.resolution())));
-  for (int y = 0; y < grid.height(); y += stride)
-    for (int x = 0; x < grid.width(); x += stride)
-      if (grid.observed(x, y) && grid.probability(x, y) > 0.65)
-        occupied.push_back(grid.origin() + grid.resolution() * Eigen::Vector2d(x + 0.5, y + 0.5));
-  for (const slam::Pose2& p : slam.trajectory()) path.push_back(p.head<2>());
-  std::vector<Eigen::Vector2d> all = occupied;
-  all.insert(all.end(), path.begin(), path.end());
-  SvgCanvas svg = SvgCanvas::fitting(all, 1.0, 20.0);
-  svg.grid(5.0);
-  for (const auto& p : occupied) svg.dot(p, 0.8, "#333");
-  svg.polyline(path, "#1f77b4", 1.5);
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> closures;
   for (const slam::LoopClosure& c : slam.closures())
-    svg.line(poses[c.constraint.from].head<2>(), poses[c.constraint.to].head<2>(), kHighlightColour, 0.8);
-  svg.caption(10, 16, "occupied cells (grey), trajectory (blue), accepted loop closures (red); grid 5 m");
-  svg.save(dir + "/map.svg");
+    closures.emplace_back(poses[c.constraint.from].head<2>(), poses[c.constraint.to].head<2>());
+  writeMaps(dir, "map", cl, scans, poses, slam.trajectory(), closures);
+  if (!cl.get<bool>("reference-map")) return;
+  scans.clear();
+  poses.clear();
+  for (const slam::LoggedScan& s : log.scans) {  // run() checked that every scan has one
+    scans.push_back(s.frame.scan);
+    poses.push_back(*s.reference);
+  }
+  writeMaps(dir, "reference_map", cl, scans, poses, poses, {});
 }
 
 void printSummary(const slam::ScanLog& log, const slam::Slam& slam, double total_seconds, const std::string& dir,
@@ -176,15 +203,18 @@ void printSummary(const slam::ScanLog& log, const slam::Slam& slam, double total
   const slam::SlamTiming& t = slam.timing();
   std::printf("input        %s\nscans        %zu\nkeyframes    %zu\nfailed       %zu matches (the prior stands)\n"
               "outvoted     %zu matches by the odometry and constant velocity (the odometry stands)\n"
-              "fused        %zu matches with the log's odometry\nrefined      %zu matches against the local map\n",
+              "fused        %zu matches with the log's odometry\nrefined      %zu matches against the local map\n"
+              "wide basin   %zu scans started from the correlative search\n",
               log.source.c_str(), log.scans.size(), slam.keyframes().size(), slam.odometry().failedMatches(),
-              slam.odometry().outvotedMatches(), slam.odometry().fusedMatches(), slam.odometry().refinedMatches());
+              slam.odometry().outvotedMatches(), slam.odometry().fusedMatches(), slam.odometry().refinedMatches(),
+              slam.odometry().wideBasinMoves());
   if (closures) {
     const slam::LoopClosureStats& s = slam.closureStats();
-    std::printf("closures     %zu accepted of %zu candidates (rejected: %zu not converged, %zu residual, %zu overlap, "
-                "%zu covariance, %zu inconsistent; %zu matches; %zu refined)\n",
-                s.accepted, s.candidates, s.not_converged, s.residual, s.overlap, s.covariance, s.inconsistent,
-                s.matches, s.refined);
+    std::printf("closures     %zu accepted of %zu candidates, %zu searched by branch and bound (rejected: %zu score, "
+                "%zu not converged, %zu residual, %zu overlap, %zu covariance, %zu inconsistent; %zu matches; "
+                "%zu refined)\n",
+                s.accepted, s.candidates, s.searches, s.score, s.not_converged, s.residual, s.overlap, s.covariance,
+                s.inconsistent, s.matches, s.refined);
     std::printf("optimised    %zu times\n", slam.optimizations());
   }
   std::printf("time         %.3f s total: matching %.3f s (%.0f scans/s), loop search %.3f s, optimisation %.3f s\n",
@@ -211,11 +241,19 @@ int run(const std::vector<std::string>& args, bool closures) {
   if (closures)
     cl.options()
         ("search-radius", po::value<double>()->default_value(2.0), "loop candidates within this distance (+3 sigma) [m]")
+        ("closure-search-sigma", po::value<double>()->default_value(0.25),
+         "above this uncertainty of a loop candidate [m], search it by branch and bound over its submap "
+         "(a window of at least +-7 m / +-30 deg) before PSM verifies; inf: PSM from the graph's guess only")
         ("max-candidates", po::value<std::size_t>()->default_value(5), "loop candidates verified per keyframe");
   if (!cl.parse(args)) return kExitOk;
   const slam::SlamConfig config = slamConfig(cl, closures);
   const std::string dir = outputDirectory(cl);
   const slam::ScanLog log = readInput(cl);
+  if (closures && cl.get<bool>("reference-map"))
+    for (std::size_t i = 0; i < log.scans.size(); ++i)
+      if (!log.scans[i].reference)
+        throw UsageError("--reference-map: scan " + std::to_string(i) + " of " + log.source +
+                         " has no reference pose (only keyframe logs have them)");
 
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   const auto start = std::chrono::steady_clock::now();
@@ -238,7 +276,7 @@ int run(const std::vector<std::string>& args, bool closures) {
     if (std::all_of(odometry.begin(), odometry.end(), [](const slam::Pose2& p) { return p.allFinite(); }))
       slam::writeTrajectoryTsv(dir + "/log_odometry.tsv", timed(log, odometry));
   }
-  if (closures) writeMaps(dir, cl, slam);
+  if (closures) writeMaps(dir, cl, slam, log);
   if (!cl.get<bool>("quiet")) printSummary(log, slam, seconds, dir, closures);
   return kExitOk;
 }

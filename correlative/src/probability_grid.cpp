@@ -60,31 +60,41 @@ ProbabilityGrid::ProbabilityGrid(const std::vector<PlacedScan>& scans, const Pro
   width_ = static_cast<int>(std::ceil(size.x())) + 1;
   height_ = static_cast<int>(std::ceil(size.y())) + 1;
   cells_.assign(static_cast<std::size_t>(width_) * height_, 0);
-  // Each return, and samples every half cell along the segment to the next return when it is close.
-  const double step = 0.5 * config_.resolution;
+  // exp(-d^2 / (2 sigma^2)) by d^2 in 1/16 of a cell squared, 0 beyond the kernel.
+  const double reach = kernel_radius_ * config_.resolution;
+  const double inv = 1.0 / (2.0 * config_.sigma * config_.sigma), unit = config_.resolution * config_.resolution / 16.0;
+  kernel_.resize(static_cast<std::size_t>(reach * reach / unit) + 2);
+  for (std::size_t i = 0; i < kernel_.size(); ++i)
+    kernel_[i] = static_cast<std::uint8_t>(std::lround(255.0 * std::exp(-static_cast<double>(i) * unit * inv)));
+  kernel_.back() = 0;
+  // Each return, with the segment to the next return when it is close (a single return is a segment of
+  // length 0).
   for (std::size_t i = 0; i < world.size(); ++i) {
     if (std::isnan(world[i].x())) continue;
-    stamp(world[i]);
-    if (i + 1 >= world.size() || std::isnan(world[i + 1].x())) continue;
-    const Eigen::Vector2d d = world[i + 1] - world[i];
-    const double length = d.norm();
-    if (!(length <= config_.max_segment_length)) continue;
-    const int samples = static_cast<int>(length / step);
-    for (int k = 1; k < samples; ++k) stamp(world[i] + d * (static_cast<double>(k) / samples));
+    const bool joined = i + 1 < world.size() && !std::isnan(world[i + 1].x()) &&
+                        (world[i + 1] - world[i]).norm() <= config_.max_segment_length;
+    stamp(world[i], joined ? world[i + 1] : world[i]);
   }
 }
 
-void ProbabilityGrid::stamp(const Eigen::Vector2d& p) {
-  const double r = config_.resolution;
-  const double fx = (p.x() - origin_.x()) / r, fy = (p.y() - origin_.y()) / r;
-  const int cx = static_cast<int>(std::floor(fx)), cy = static_cast<int>(std::floor(fy));
-  const double inv = 1.0 / (2.0 * config_.sigma * config_.sigma);
-  for (int iy = std::max(0, cy - kernel_radius_); iy <= std::min(height_ - 1, cy + kernel_radius_); ++iy) {
-    const double dy = (iy + 0.5 - fy) * r;
+void ProbabilityGrid::stamp(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const double r = config_.resolution, reach = kernel_radius_ * r;
+  const Eigen::Vector2d lo = a.cwiseMin(b) - origin_ - Eigen::Vector2d::Constant(reach);
+  const Eigen::Vector2d hi = a.cwiseMax(b) - origin_ + Eigen::Vector2d::Constant(reach);
+  const int x0 = std::max(0, static_cast<int>(std::floor(lo.x() / r))), x1 = std::min(width_ - 1, static_cast<int>(hi.x() / r));
+  const int y0 = std::max(0, static_cast<int>(std::floor(lo.y() / r))), y1 = std::min(height_ - 1, static_cast<int>(hi.y() / r));
+  const Eigen::Vector2d d = b - a;
+  const double length2 = d.squaredNorm();
+  const double unit = r * r / 16.0;
+  const std::size_t beyond = kernel_.size() - 1;
+  for (int iy = y0; iy <= y1; ++iy) {
     std::uint8_t* row = &cells_[static_cast<std::size_t>(iy) * width_];
-    for (int ix = std::max(0, cx - kernel_radius_); ix <= std::min(width_ - 1, cx + kernel_radius_); ++ix) {
-      const double dx = (ix + 0.5 - fx) * r;
-      const auto v = static_cast<std::uint8_t>(std::lround(255.0 * std::exp(-(dx * dx + dy * dy) * inv)));
+    for (int ix = x0; ix <= x1; ++ix) {
+      // The squared distance of the cell's centre to the segment.
+      const Eigen::Vector2d c = origin_ + Eigen::Vector2d((ix + 0.5) * r, (iy + 0.5) * r) - a;
+      const double t = length2 > 0.0 ? std::clamp(c.dot(d) / length2, 0.0, 1.0) : 0.0;
+      const double q = (c - t * d).squaredNorm() / unit;
+      const std::uint8_t v = kernel_[std::min(beyond, static_cast<std::size_t>(q))];
       row[ix] = std::max(row[ix], v);
     }
   }

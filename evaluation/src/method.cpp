@@ -34,9 +34,10 @@ Interpolation parseInterpolationName(const std::string& name, const std::string&
 }  // namespace
 
 constexpr const char* kMovedSuffix = "+moved";
+constexpr const char* kWide = "wide";
 
 bool operator==(const Method& a, const Method& b) {
-  return a.matcher == b.matcher && a.restore == b.restore && a.targets == b.targets;
+  return a.matcher == b.matcher && a.restore == b.restore && a.targets == b.targets && a.wide == b.wide;
 }
 
 std::string toString(MatcherKind matcher) {
@@ -47,6 +48,7 @@ std::string toString(MatcherKind matcher) {
 
 std::string toString(const Method& method) {
   std::string out = toString(method.matcher);
+  if (method.wide) out += std::string("+") + kWide;
   if (method.restore) out += std::string("+") + polarscan::toString(*method.restore);
   if (method.targets == TargetSource::kMoved) out += kMovedSuffix;
   return out;
@@ -76,7 +78,15 @@ Method parseMethod(const std::string& text) {
   } catch (const MethodError& e) {
     throw MethodError("method '" + text + "': " + e.what());
   }
-  if (plus != std::string::npos) method.restore = parseInterpolationName(text.substr(plus + 1), text);
+  if (plus == std::string::npos) return method;
+  std::string rest = text.substr(plus + 1);
+  const std::string wide = kWide;
+  if (rest.compare(0, wide.size(), wide) == 0 && (rest.size() == wide.size() || rest[wide.size()] == '+')) {
+    method.wide = true;
+    rest = rest.size() == wide.size() ? "" : rest.substr(wide.size() + 1);
+    if (rest.empty() && text.back() == '+') throw MethodError("method '" + text + "': nothing after the last '+'");
+  }
+  if (!rest.empty()) method.restore = parseInterpolationName(rest, text);
   return method;
 }
 

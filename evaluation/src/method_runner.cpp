@@ -10,6 +10,7 @@
 #include <pcl/registration/transformation_estimation_2D.h>
 
 #include <polarscan/common/planar_pose.h>
+#include <polarscan/correlative/correlative_scan_matching.h>
 #include <polarscan/filters/scan_restoration.h>
 #include <polarscan/registration/polar_scan_matching.h>
 #include <polarscan/robust/robust_scan_matching.h>
@@ -90,6 +91,13 @@ Registration::Ptr makeBaseMatcher(const Method& method, const MatcherConfig& con
   * method's interpolation). */
 Registration::Ptr makeMatcher(const Method& method, const MatcherConfig& config) {
   Registration::Ptr matcher = makeBaseMatcher(method, config);
+  if (method.wide) {
+    auto wide = std::make_shared<CorrelativeScanMatching<Point, Point>>();
+    wide->setConfig(config.wide);
+    wide->setSearchWindow(config.wide_window);
+    wide->setRefinement(matcher);
+    matcher = wide;
+  }
   if (method.targets != TargetSource::kMoved) return matcher;
   auto robust = std::make_shared<RobustScanMatching<Point, Point>>();
   RobustMatchingConfig robust_config = config.robust;

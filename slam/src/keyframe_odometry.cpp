@@ -45,13 +45,17 @@ void OdometryConfig::validate() const {
   requirePositive(prior_sigma_per_radian, "prior_sigma_per_radian");
   requirePositive(prior_disagreement_translation, "prior_disagreement_translation");
   requirePositive(prior_disagreement_rotation, "prior_disagreement_rotation");
+  wide_basin.validate();
   local_map.validate();
   refinement.validate();
   timing.validate();
 }
 
 KeyframeOdometry::KeyframeOdometry(const OdometryConfig& config)
-    : config_((config.validate(), config)), matcher_(boundedMatcher(config)), local_map_(config.local_map) {}
+    : config_((config.validate(), config)),
+      matcher_(boundedMatcher(config)),
+      local_map_(config.local_map),
+      wide_basin_(config.wide_basin.matcher) {}
 
 std::optional<Pose2> KeyframeOdometry::constantVelocityPrior(double timestamp) const {
   const std::size_t n = scans_.size();
@@ -141,10 +145,29 @@ bool KeyframeOdometry::fuse(ScanMatch& m, const Pose2& odometry_motion) const {
 void KeyframeOdometry::rebuildLocalMap() {
   local_map_.clear();
   const std::size_t k = keyframes_.size() - 1;
-  const std::size_t first = k + 1 > config_.refinement_keyframes ? k + 1 - config_.refinement_keyframes : 0;
-  for (std::size_t j = first; j <= k; ++j)
+  const auto firstOf = [k](std::size_t count) { return k + 1 > count ? k + 1 - count : 0; };
+  for (std::size_t j = firstOf(config_.refinement_keyframes); j <= k && config_.refinement_keyframes > 0; ++j)
     local_map_.insert(keyframes_[j].points, between(keyframes_[k].pose, keyframes_[j].pose));
+  if (config_.wide_basin.enabled) {
+    std::vector<PlacedScan> submap;
+    for (std::size_t j = firstOf(config_.wide_basin.keyframes); j <= k; ++j)
+      submap.push_back({keyframes_[j].points, between(keyframes_[k].pose, keyframes_[j].pose)});
+    wide_basin_.setReference(submap);
+  }
   local_map_stale_ = false;
+}
+
+Pose2 KeyframeOdometry::wideBasinStart(const std::vector<Eigen::Vector2d>& points, const Pose2& start,
+                                       const Eigen::Matrix3d& covariance) {
+  if (local_map_stale_) rebuildLocalMap();
+  const WideBasinConfig& w = config_.wide_basin;
+  const CorrelativeMatch c =
+      wide_basin_.match(points, start,
+                        searchWindow(covariance, w.sigma_count, w.min_window_translation, w.max_window_translation,
+                                     w.min_window_rotation, w.max_window_rotation));
+  if (!c.converged) return start;
+  ++wide_basin_moves_;
+  return c.pose;
 }
 
 bool KeyframeOdometry::refine(ScanMatch& m, const std::vector<Eigen::Vector2d>& points, const Pose2& prior) {
@@ -158,10 +181,12 @@ bool KeyframeOdometry::refine(ScanMatch& m, const std::vector<Eigen::Vector2d>& 
 
 bool KeyframeOdometry::add(const ScanFrame& frame) {
   const bool refining = config_.refinement_keyframes > 0;
+  const bool wide = config_.wide_basin.enabled;
   if (keyframes_.empty()) {
     matcher_.setReference(frame.scan);
     keyframes_.push_back({0, frame.timestamp, frame.scan, origin_, frame.odometry, {}});
-    if (refining) keyframes_.back().points = deskewedPoints(frame.scan, Pose2::Zero(), config_.timing, config_.refinement.max_range);
+    if (refining || wide)
+      keyframes_.back().points = deskewedPoints(frame.scan, Pose2::Zero(), config_.timing, config_.refinement.max_range);
     local_map_stale_ = true;
     scans_.push_back({frame.timestamp, 0, Pose2::Zero(), true});
     last_odometry_ = frame.odometry;
@@ -178,8 +203,16 @@ bool KeyframeOdometry::add(const ScanFrame& frame) {
   Pose2 guess = fallback;
   ScanMatch m;
   bool outvoted = false;
-  for (const Pose2& prior : priors) {
-    const Pose2 start = between(keyframe.pose, prior);
+  // The returns as they are (no motion known yet), for the wide basin.
+  const std::vector<Eigen::Vector2d> returns =
+      wide ? deskewedPoints(frame.scan, Pose2::Zero(), ScanTiming(), config_.refinement.max_range)
+           : std::vector<Eigen::Vector2d>();
+  const Pose2 last = scanPose(scans_.size() - 1);
+  for (std::size_t i = 0; i < priors.size(); ++i) {
+    const Pose2 prior = between(keyframe.pose, priors[i]);
+    const bool from_odometry = i == 0 && frame.odometry && last_odometry_;
+    const Pose2 start =
+        wide ? wideBasinStart(returns, prior, priorCovariance(between(last, priors[i]), from_odometry)) : prior;
     const ScanMatch candidate = matcher_.match(frame.scan, start);
     if (!candidate.converged) continue;
     if (odometry_motion && last_odometry_ && outvotedByPriors(candidate, *odometry_motion, frame.timestamp)) {
@@ -188,7 +221,7 @@ bool KeyframeOdometry::add(const ScanFrame& frame) {
     }
     if (!m.converged || candidate.mean_residual < m.mean_residual) {
       m = candidate;
-      guess = start;
+      guess = prior;
     }
   }
   if (!m.converged) ++(outvoted ? outvoted_ : failed_);
@@ -196,13 +229,14 @@ bool KeyframeOdometry::add(const ScanFrame& frame) {
   std::vector<Eigen::Vector2d> points;
   bool refined = false;
   if (refining) {
-    const Pose2 previous = scanPose(scans_.size() - 1);
     const Pose2 now = compose(keyframe.pose, m.converged ? m.pose : fallback);
     const double dt = frame.timestamp - scans_.back().timestamp;
-    const Pose2 velocity = dt > 0.0 ? Pose2(between(previous, now) / dt) : Pose2(Pose2::Zero());
+    const Pose2 velocity = dt > 0.0 ? Pose2(between(last, now) / dt) : Pose2(Pose2::Zero());
     points = deskewedPoints(frame.scan, velocity, config_.timing, config_.refinement.max_range);
     refined = m.converged && refine(m, points, guess);
     if (refined) ++refined_;
+  } else if (wide) {
+    points = returns;
   }
   const bool fused = m.converged && config_.fuse_odometry && odometry_motion && fuse(m, *odometry_motion);
   if (fused) ++fused_;

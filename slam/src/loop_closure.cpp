@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <Eigen/Eigenvalues>
@@ -28,8 +29,17 @@ void LoopClosureConfig::validate() const {
   require(max_candidates >= 1, "max_candidates", static_cast<double>(max_candidates), ">= 1");
   require(candidate_spacing >= 1, "candidate_spacing", static_cast<double>(candidate_spacing), ">= 1");
   require(guess_search_sigma > 0.0, "guess_search_sigma", guess_search_sigma, "> 0");
-  require(guess_search_step > 0.0, "guess_search_step", guess_search_step, "> 0");
-  require(guess_search_extent >= 0.0, "guess_search_extent", guess_search_extent, ">= 0");
+  correlative.validate();
+  require(submap_keyframes >= 1, "submap_keyframes", static_cast<double>(submap_keyframes), ">= 1");
+  require(min_window_translation >= 0.0 && min_window_translation <= max_window_translation &&
+              std::isfinite(max_window_translation),
+          "min_window_translation", min_window_translation, "0 <= min <= max, finite");
+  require(min_window_rotation >= 0.0 && min_window_rotation <= max_window_rotation &&
+              std::isfinite(max_window_rotation),
+          "min_window_rotation", min_window_rotation, "0 <= min <= max, finite");
+  require(search_sigma_translation > 0.0, "search_sigma_translation", search_sigma_translation, "> 0");
+  require(search_sigma_rotation > 0.0, "search_sigma_rotation", search_sigma_rotation, "> 0");
+  require(submap_cache >= 1, "submap_cache", static_cast<double>(submap_cache), ">= 1");
   require(max_mean_residual > 0.0, "max_mean_residual", max_mean_residual, "> 0");
   require(min_overlap >= 0.0 && min_overlap <= 1.0, "min_overlap", min_overlap, "0 to 1");
   require(max_sigma_translation > 0.0, "max_sigma_translation", max_sigma_translation, "> 0");
@@ -38,6 +48,13 @@ void LoopClosureConfig::validate() const {
   require(min_sigma_rotation >= 0.0, "min_sigma_rotation", min_sigma_rotation, ">= 0");
   local_map.validate();
   refinement.validate();
+}
+
+CorrelativeMatcherConfig LoopClosureConfig::defaultCorrelative() {
+  CorrelativeMatcherConfig m;
+  m.depth = 7;
+  m.min_score = 0.55;
+  return m;
 }
 
 LoopClosureDetector::LoopClosureDetector(const LoopClosureConfig& config)
@@ -96,69 +113,105 @@ bool LoopClosureDetector::refine(const std::vector<Keyframe>& keyframes, std::si
   return true;
 }
 
-bool LoopClosureDetector::verify(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to,
+const CorrelativeScanMatcher& LoopClosureDetector::submap(const std::vector<Keyframe>& keyframes, std::size_t from,
+                                                           std::size_t to, std::size_t& first, std::size_t& last) {
+  const std::size_t half = config_.submap_keyframes / 2;
+  first = from > half ? from - half : 0;
+  last = std::min(first + config_.submap_keyframes, to + 1 - config_.min_keyframe_gap);  // none near `to`
+  CachedSubmap& cached = submaps_[from];
+  cached.used = ++uses_;
+  if (!cached.matcher || cached.epoch != epoch_ || cached.first != first || cached.last != last) {
+    std::vector<PlacedScan> scans;
+    for (std::size_t j = first; j < last; ++j)
+      scans.push_back({keyframes[j].points, between(keyframes[from].pose, keyframes[j].pose)});
+    cached.matcher = std::make_shared<CorrelativeScanMatcher>(config_.correlative);
+    cached.matcher->setReference(scans);
+    cached.first = first;
+    cached.last = last;
+    cached.epoch = epoch_;
+  }
+  const std::shared_ptr<CorrelativeScanMatcher> matcher = cached.matcher;
+  if (submaps_.size() > config_.submap_cache) {  // the least recently used goes
+    auto oldest = submaps_.begin();
+    for (auto it = submaps_.begin(); it != submaps_.end(); ++it)
+      if (it->second.used < oldest->second.used) oldest = it;
+    submaps_.erase(oldest);
+  }
+  return *matcher;
+}
+
+bool LoopClosureDetector::search(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to,
                                  const Eigen::Matrix3d& accumulated, LoopClosure& closure) {
+  const Pose2 guess = between(keyframes[from].pose, keyframes[to].pose);
+  ++stats_.candidates;
+  if (largestTranslationSigma(accumulated) <= config_.guess_search_sigma || keyframes[to].points.empty())
+    return verify(keyframes, from, to, guess, accumulated, closure);
+  // Metres of drift: the best pose in the submap around `from` over a window of the uncertainty. Submaps are
+  // anchored every half submap, so that the candidates of consecutive keyframes share their grids.
+  ++stats_.searches;
+  const std::size_t stride = std::max<std::size_t>(1, config_.submap_keyframes / 2);
+  const std::size_t anchor = std::min((from + stride / 2) / stride * stride, to - config_.min_keyframe_gap);
+  std::size_t first = 0, last = 0;
+  const CorrelativeScanMatcher& matcher = submap(keyframes, anchor, to, first, last);
+  const SearchWindow window =
+      searchWindow(accumulated, config_.sigma_count, config_.min_window_translation, config_.max_window_translation,
+                   config_.min_window_rotation, config_.max_window_rotation);
+  const CorrelativeMatch found =
+      matcher.match(keyframes[to].points, between(keyframes[anchor].pose, keyframes[to].pose), window);
+  if (!found.converged) {
+    ++stats_.score;
+    return false;
+  }
+  // PSM against the submap's keyframe nearest to the pose found, from it.
+  std::size_t nearest = anchor;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t j = first; j < last; ++j) {
+    const double d = (between(keyframes[anchor].pose, keyframes[j].pose).head<2>() - found.pose.head<2>()).norm();
+    if (d < best) {
+      best = d;
+      nearest = j;
+    }
+  }
+  const Pose2 start = compose(between(keyframes[nearest].pose, keyframes[anchor].pose), found.pose);
+  const double t = config_.search_sigma_translation, r = config_.search_sigma_rotation;
+  closure.score = found.score;
+  return verify(keyframes, nearest, to, start, Eigen::Vector3d(t * t, t * t, r * r).asDiagonal(), closure);
+}
+
+bool LoopClosureDetector::verify(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to,
+                                 const Pose2& guess, const Eigen::Matrix3d& guess_covariance, LoopClosure& closure) {
   const Keyframe& reference = keyframes[from];
   const Keyframe& current = keyframes[to];
-  const Pose2 guess = between(reference.pose, current.pose);
-  const double sigma = largestTranslationSigma(accumulated);
-  std::vector<Eigen::Vector2d> offsets{Eigen::Vector2d::Zero()};
-  if (sigma > config_.guess_search_sigma) {
-    const double extent = std::min(config_.guess_search_extent, 2.0 * sigma);
-    const int steps = static_cast<int>(std::floor(extent / config_.guess_search_step));
-    for (int ix = -steps; ix <= steps; ++ix)
-      for (int iy = -steps; iy <= steps; ++iy)
-        if (ix != 0 || iy != 0) offsets.emplace_back(ix * config_.guess_search_step, iy * config_.guess_search_step);
-    std::stable_sort(offsets.begin() + 1, offsets.end(),
-                     [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.norm() < b.norm(); });
-  }
   matcher_.setReference(reference.scan);
   const double valid = static_cast<double>(std::min(reference.scan.validCount(), current.scan.validCount()));
-  ++stats_.candidates;
-  // The reason of the best-ranked rejection, counted once per candidate.
-  std::size_t* rejected = &stats_.not_converged;
-  for (const Eigen::Vector2d& offset : offsets) {
-    const Pose2 start(guess.x() + offset.x(), guess.y() + offset.y(), guess.z());
-    ScanMatch m = matcher_.match(current.scan, start);
-    ++stats_.matches;
-    ++closure.guesses;
-    if (!m.converged) continue;
-    if (!(m.mean_residual <= config_.max_mean_residual)) {
-      rejected = &stats_.residual;
-      continue;
-    }
-    if (static_cast<double>(m.used_bearings) < config_.min_overlap * valid) {
-      rejected = &stats_.overlap;
-      continue;
-    }
-    if (largestTranslationSigma(m.covariance) > config_.max_sigma_translation) {
-      rejected = &stats_.covariance;
-      continue;
-    }
-    const double t = config_.min_sigma_translation, r = config_.min_sigma_rotation;
-    const auto floored = [&](const Eigen::Matrix3d& c) -> Eigen::Matrix3d {
-      return c + Eigen::Vector3d(t * t, t * t, r * r).asDiagonal().toDenseMatrix();
-    };
-    Eigen::Matrix3d match_covariance = floored(m.covariance);
-    Eigen::Vector3d e = m.pose - guess;
-    e.z() = wrapAngle(e.z());
-    const double d2 = e.dot((accumulated + match_covariance).ldlt().solve(e));
-    if (!(d2 <= config_.max_mahalanobis)) {
-      rejected = &stats_.inconsistent;
-      continue;
-    }
-    if (config_.refinement_keyframes > 0 && !current.points.empty() && refine(keyframes, from, to, guess, m)) {
-      ++stats_.refined;
-      match_covariance = floored(m.covariance);
-    }
-    closure.constraint = {from, to, m.pose, match_covariance, true};
-    closure.mean_residual = m.mean_residual;
-    closure.mahalanobis = d2;
-    ++stats_.accepted;
-    return true;
+  const auto reject = [](std::size_t& count) {
+    ++count;
+    return false;
+  };
+  ScanMatch m = matcher_.match(current.scan, guess);
+  ++stats_.matches;
+  if (!m.converged) return reject(stats_.not_converged);
+  if (!(m.mean_residual <= config_.max_mean_residual)) return reject(stats_.residual);
+  if (static_cast<double>(m.used_bearings) < config_.min_overlap * valid) return reject(stats_.overlap);
+  if (largestTranslationSigma(m.covariance) > config_.max_sigma_translation) return reject(stats_.covariance);
+  const double t = config_.min_sigma_translation, r = config_.min_sigma_rotation;
+  const auto floored = [&](const Eigen::Matrix3d& c) -> Eigen::Matrix3d {
+    return c + Eigen::Vector3d(t * t, t * t, r * r).asDiagonal().toDenseMatrix();
+  };
+  Eigen::Matrix3d match_covariance = floored(m.covariance);
+  Eigen::Vector3d e = m.pose - guess;
+  e.z() = wrapAngle(e.z());
+  const double d2 = e.dot((guess_covariance + match_covariance).ldlt().solve(e));
+  if (!(d2 <= config_.max_mahalanobis)) return reject(stats_.inconsistent);
+  if (config_.refinement_keyframes > 0 && !current.points.empty() && refine(keyframes, from, to, guess, m)) {
+    ++stats_.refined;
+    match_covariance = floored(m.covariance);
   }
-  ++*rejected;
-  return false;
+  closure.constraint = {from, to, m.pose, match_covariance, true};
+  closure.mean_residual = m.mean_residual;
+  closure.mahalanobis = d2;
+  ++stats_.accepted;
+  return true;
 }
 
 std::vector<LoopClosure> LoopClosureDetector::detect(const std::vector<Keyframe>& keyframes,
@@ -168,7 +221,7 @@ std::vector<LoopClosure> LoopClosureDetector::detect(const std::vector<Keyframe>
   const std::size_t k = keyframes.size() - 1;
   for (const auto& candidate : candidates(keyframes, odometry)) {
     LoopClosure closure;
-    if (verify(keyframes, candidate.first, k, candidate.second, closure))
+    if (search(keyframes, candidate.first, k, candidate.second, closure))
       closures.push_back(closure);
   }
   return closures;

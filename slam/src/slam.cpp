@@ -47,7 +47,10 @@ void Slam::add(const ScanFrame& frame) {
 void Slam::optimize() {
   const auto start = Clock::now();
   const PoseGraphSummary summary = graph_.optimize();
-  if (summary.usable) odometry_.setKeyframePoses(graph_.poses());
+  if (summary.usable) {
+    odometry_.setKeyframePoses(graph_.poses());
+    detector_.posesChanged();
+  }
   pending_ = 0;
   ++optimizations_;
   timing_.optimization += since(start);

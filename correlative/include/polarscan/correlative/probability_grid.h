@@ -53,7 +53,8 @@ class ProbabilityGrid {
   const ProbabilityGridConfig& getConfig() const { return config_; }
 
  private:
-  void stamp(const Eigen::Vector2d& p);
+  /** \brief Raises the cells near the segment a-b (grid frame) to the kernel of their distance. */
+  void stamp(const Eigen::Vector2d& a, const Eigen::Vector2d& b);
 
   ProbabilityGridConfig config_;
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
@@ -61,6 +62,8 @@ class ProbabilityGrid {
   int height_ = 0;
   int kernel_radius_ = 0;
   std::vector<std::uint8_t> cells_;
+  /** \brief The kernel by squared distance in 1/16 of a squared cell; its last entry (beyond) is 0. */
+  std::vector<std::uint8_t> kernel_;
 };
 
 }  // namespace polarscan

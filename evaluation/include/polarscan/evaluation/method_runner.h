@@ -9,6 +9,7 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <polarscan/correlative/correlative_scan_matcher.h>
 #include <polarscan/evaluation/method.h>
 #include <polarscan/filters/scan_restorer.h>
 #include <polarscan/registration/psm_config.h>
@@ -92,6 +93,10 @@ struct MatcherConfig {
   /** \brief The robust pipeline of `+moved` methods (its restoration is `restoration` above; handling and
     * interpolation follow the method). */
   RobustMatchingConfig robust;
+  /** \brief The correlative search of `+wide` methods (CorrelativeScanMatching; the matcher refines it). */
+  CorrelativeMatcherConfig wide;
+  /** \brief Its window around the guess [m, m, rad]; default +-0.5 m, +-20 deg. */
+  SearchWindow wide_window{0.5, 0.5, 20.0 * M_PI / 180.0};
   /** \brief Fewer finite points than this in either (restored) scan fail before matching; default 3,
     * range >= 3. */
   std::size_t min_valid_points = 3;

@@ -12,6 +12,7 @@
 #include <polarscan/slam/scan_frame.h>
 #include <polarscan/slam/scan_matcher.h>
 #include <polarscan/slam/scan_refinement.h>
+#include <polarscan/slam/wide_basin.h>
 
 namespace polarscan {
 namespace slam {
@@ -20,6 +21,8 @@ namespace slam {
 struct OdometryConfig {
   /** \brief The matcher of every scan against the current keyframe. */
   ScanMatcherConfig matcher;
+  /** \brief The correlative search against the last keyframes that PSM starts from. */
+  WideBasinConfig wide_basin;
   /** \brief A scan farther than this from the current keyframe becomes the next keyframe [m]; default 0.3;
     * range > 0 (0.2 to 0.5 change the MIT CSAIL relation errors by under 0.1 cm, docs/slam.md). */
   double keyframe_distance = 0.3;
@@ -149,6 +152,8 @@ class KeyframeOdometry {
   void setKeyframePoses(const std::vector<Pose2>& poses);
   /** \brief Matches that did not converge so far. */
   std::size_t failedMatches() const { return failed_; }
+  /** \brief Scans whose PSM start the wide basin moved so far. */
+  std::size_t wideBasinMoves() const { return wide_basin_moves_; }
   /** \brief Matches refined against the local map so far. */
   std::size_t refinedMatches() const { return refined_; }
   /** \brief Matches fused with the odometry so far. */
@@ -179,8 +184,12 @@ class KeyframeOdometry {
   /** \brief Refines the converged match `m` (in place) of scan `points` against the local map, from the
     * motion `prior` where the map leaves a direction degenerate; true when the refinement converged. */
   bool refine(ScanMatch& m, const std::vector<Eigen::Vector2d>& points, const Pose2& prior);
-  /** \brief Rebuilds the local map around the current keyframe from the keyframes' current poses. */
+  /** \brief Rebuilds the local map and the wide basin's grid around the current keyframe from the keyframes'
+    * current poses. */
   void rebuildLocalMap();
+  /** \brief The start of PSM from the motion prior `start` (current keyframe frame): the wide basin's pose
+    * when its search converged, else `start`. */
+  Pose2 wideBasinStart(const std::vector<Eigen::Vector2d>& points, const Pose2& start, const Eigen::Matrix3d& covariance);
 
   OdometryConfig config_;
   ScanMatcher matcher_;
@@ -194,7 +203,9 @@ class KeyframeOdometry {
   std::size_t outvoted_ = 0;
   std::size_t refined_ = 0;
   LocalMap local_map_;
+  CorrelativeScanMatcher wide_basin_;
   bool local_map_stale_ = true;
+  std::size_t wide_basin_moves_ = 0;
 };
 
 }  // namespace slam

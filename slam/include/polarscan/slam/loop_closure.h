@@ -1,11 +1,14 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include <polarscan/correlative/correlative_scan_matcher.h>
 #include <polarscan/slam/keyframe_odometry.h>
 #include <polarscan/slam/local_map.h>
 #include <polarscan/slam/scan_refinement.h>
@@ -34,13 +37,29 @@ struct LoopClosureConfig {
   /** \brief Chosen candidates lie at least this many keyframes apart (spread along the path)
     * [keyframes]; default 3; range >= 1. */
   std::size_t candidate_spacing = 3;
-  /** \brief Above this translation uncertainty of the guess, the verification also starts from a grid of
-    * guesses around it, nearest first, until one passes the gates [m]; default 0.25; range > 0. */
+  /** \brief Above this translation uncertainty of the graph's guess [m], the candidate is searched by branch
+    * and bound (Hess et al. 2016, Section V) over its submap in a window of the uncertainty, at least
+    * min_window_*, and PSM verifies from the best pose; at or below it, PSM verifies from the guess alone;
+    * default 0.25 (PSM converges from about 0.5 m); range > 0. */
   double guess_search_sigma = 0.25;
-  /** \brief Spacing of that grid [m]; default 0.5 (PSM converges from about that far); range > 0. */
-  double guess_search_step = 0.5;
-  /** \brief Half-width of that grid (at most 2 sigma) [m]; default 1.0; range >= 0. */
-  double guess_search_extent = 1.0;
+  /** \brief The branch and bound search (grid 5 cm, sigma 5 cm, depth 7: 3.2 m blocks; min_score 0.55). */
+  CorrelativeMatcherConfig correlative = defaultCorrelative();
+  /** \brief Keyframes of a candidate's submap, centred on it [keyframes]; default 10; range >= 1. */
+  std::size_t submap_keyframes = 10;
+  /** \brief Half-width of the search window in translation: sigma_count times the accumulated uncertainty,
+    * within these bounds [m]; defaults 7 and 15; range 0 <= min <= max. */
+  double min_window_translation = 7.0;
+  double max_window_translation = 15.0;
+  /** \brief The same in rotation [rad]; defaults 30 deg and 60 deg. */
+  double min_window_rotation = 30.0 * M_PI / 180.0;
+  double max_window_rotation = 60.0 * M_PI / 180.0;
+  /** \brief Standard deviations of the branch and bound's pose, which PSM must stay near (the Mahalanobis
+    * gate) [m], [rad]; defaults 0.1 and 2 deg (a few cells and angular steps); range > 0. */
+  double search_sigma_translation = 0.1;
+  double search_sigma_rotation = 2.0 * M_PI / 180.0;
+  /** \brief Submap grids kept between keyframes (rebuilt after an optimisation) [submaps]; default 64; range
+    * >= 1. */
+  std::size_t submap_cache = 64;
   /** \brief Gate: largest mean range residual of the match [m]; default 0.05; range > 0. */
   double max_mean_residual = 0.05;
   /** \brief Gate: fewest bearings used, as a share of the valid bearings of the sparser scan
@@ -67,6 +86,8 @@ struct LoopClosureConfig {
 
   /** \brief Throws std::invalid_argument naming the first parameter out of range. */
   void validate() const;
+  /** \brief The branch and bound's defaults. */
+  static CorrelativeMatcherConfig defaultCorrelative();
 };
 
 /** \brief One verified candidate. */
@@ -74,19 +95,21 @@ struct LoopClosure {
   PoseConstraint constraint;  ///< from = the earlier keyframe; matched true
   double mean_residual = 0.0;  ///< [m]
   double mahalanobis = 0.0;    ///< squared, against the guess [chi^2]
-  std::size_t guesses = 0;     ///< starts tried
+  double score = 0.0;          ///< the branch and bound's score (0: verified from the graph's guess)
 };
 
 /** \brief Counts of what the detector did, by outcome. */
 struct LoopClosureStats {
   std::size_t candidates = 0;  ///< verified candidates
   std::size_t accepted = 0;
+  std::size_t searches = 0;    ///< searched by branch and bound
+  std::size_t score = 0;       ///< rejected: no pose of the window scored the correlative min_score
   std::size_t not_converged = 0;
   std::size_t residual = 0;    ///< rejected by max_mean_residual
   std::size_t overlap = 0;     ///< rejected by min_overlap
   std::size_t covariance = 0;  ///< rejected by max_sigma_translation
   std::size_t inconsistent = 0;  ///< rejected by max_mahalanobis
-  std::size_t matches = 0;     ///< PSM runs (grid starts included)
+  std::size_t matches = 0;     ///< PSM runs
   std::size_t refined = 0;     ///< accepted closures refined against a local map
 };
 
@@ -95,9 +118,11 @@ struct LoopClosureStats {
   * Candidates: earlier keyframes whose estimated position lies within search_radius + sigma_count sigma of
   * it, sigma from the covariance accumulated along the odometry constraints between the two (first-order
   * propagation). The nearest max_candidates, candidate_spacing apart, are verified: the scan is matched
-  * against the candidate's from the estimated relative pose (and from a grid around it when sigma exceeds
-  * guess_search_sigma); a match passes when it converged, its mean residual, overlap and covariance are
-  * within their gates and it agrees with its guess (Mahalanobis gate).
+  * against the candidate's from the estimated relative pose; where sigma exceeds guess_search_sigma, the
+  * scan is first searched by branch and bound over the submap around the candidate (a window of at least
+  * +-7 m / +-30 deg) and matched from the best pose against the submap's keyframe nearest to it. A match
+  * passes when it converged, its mean residual, overlap and covariance are within their gates and it agrees
+  * with its guess (Mahalanobis gate).
   */
 class LoopClosureDetector {
  public:
@@ -112,11 +137,22 @@ class LoopClosureDetector {
                                                                    const std::vector<PoseConstraint>& odometry) const;
 
   const LoopClosureStats& stats() const { return stats_; }
+  /** \brief The keyframe poses changed (an optimisation): the cached submap grids are rebuilt when next used. */
+  void posesChanged() { ++epoch_; }
   const LoopClosureConfig& getConfig() const { return config_; }
 
  private:
-  bool verify(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to,
+  /** \brief Searches candidate `from` for keyframe `to` (branch and bound where the guess is uncertain) and
+    * verifies the result; true with `closure` set when accepted. */
+  bool search(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to,
               const Eigen::Matrix3d& accumulated, LoopClosure& closure);
+  /** \brief PSM from `guess` (keyframe `to` in `from`'s frame, of covariance `guess_covariance`), the gates
+    * and the refinement. */
+  bool verify(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to, const Pose2& guess,
+              const Eigen::Matrix3d& guess_covariance, LoopClosure& closure);
+  /** \brief The branch and bound matcher of the submap around `from` (cached), and the submap's keyframes. */
+  const CorrelativeScanMatcher& submap(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to,
+                                       std::size_t& first, std::size_t& last);
   /** \brief Refines the closure's match `m` of keyframe `to` against the local map around `from` (from the
     * graph's `guess` along degenerate directions); true when the refinement converged (then `m` holds it). */
   bool refine(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to, const Pose2& guess,
@@ -126,6 +162,14 @@ class LoopClosureDetector {
   ScanMatcher matcher_;
   LoopClosureStats stats_;
   LocalMap local_map_;
+  /** \brief A submap grid: its keyframes [first, last), the epoch it was built in, when it was last used. */
+  struct CachedSubmap {
+    std::size_t first = 0, last = 0, epoch = 0, used = 0;
+    std::shared_ptr<CorrelativeScanMatcher> matcher;
+  };
+  std::map<std::size_t, CachedSubmap> submaps_;
+  std::size_t epoch_ = 0;
+  std::size_t uses_ = 0;
 };
 
 }  // namespace slam

@@ -1,0 +1,103 @@
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+#include <pcl/common/transforms.h>
+
+#include <polarscan/common/planar_pose.h>
+#include <polarscan/correlative/correlative_scan_matching.h>
+#include <polarscan/registration/polar_scan_matching.h>
+
+namespace polarscan {
+
+namespace correlative_detail {
+/** The x, y of a cloud's points in order, NaN where a point is not finite (a polyline break). */
+template <typename PointT>
+std::vector<Eigen::Vector2d> planarPoints(const pcl::PointCloud<PointT>& cloud) {
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(cloud.size());
+  for (const PointT& p : cloud.points)
+    points.emplace_back(std::isfinite(p.x) && std::isfinite(p.y) ? Eigen::Vector2d(p.x, p.y)
+                                                                 : Eigen::Vector2d::Constant(std::nan("")));
+  return points;
+}
+}  // namespace correlative_detail
+
+template <typename PointSource, typename PointTarget>
+CorrelativeScanMatching<PointSource, PointTarget>::CorrelativeScanMatching()
+    : refinement_(std::make_shared<PolarScanMatching<PointSource, PointTarget>>()) {
+  reg_name_ = "CorrelativeScanMatching";
+  window_.x = window_.y = 0.5;
+  window_.theta = 20.0 * M_PI / 180.0;
+}
+
+template <typename PointSource, typename PointTarget>
+void CorrelativeScanMatching<PointSource, PointTarget>::setInputTarget(const PointCloudTargetConstPtr& cloud) {
+  Base::setInputTarget(cloud);
+  target_changed_ = true;
+}
+
+template <typename PointSource, typename PointTarget>
+void CorrelativeScanMatching<PointSource, PointTarget>::setConfig(const CorrelativeMatcherConfig& config) {
+  config_ = config;
+  target_changed_ = true;
+}
+
+template <typename PointSource, typename PointTarget>
+void CorrelativeScanMatching<PointSource, PointTarget>::fail(PointCloudSource& output, const Eigen::Vector3d& pose,
+                                                             const std::string& why) {
+  failure_ = why;
+  converged_ = false;
+  final_transformation_ = transformation_ = planarTransform(pose);
+  pcl::transformPointCloud(output, output, final_transformation_);
+}
+
+template <typename PointSource, typename PointTarget>
+void CorrelativeScanMatching<PointSource, PointTarget>::computeTransformation(PointCloudSource& output,
+                                                                              const Matrix4& guess) {
+  refinement_failure_.clear();
+  correlative_ = CorrelativeMatch();
+  const Eigen::Vector3d start = planarPose(guess);
+  try {
+    if (target_changed_) {
+      matcher_ = CorrelativeScanMatcher(config_);
+      matcher_.setReference({{correlative_detail::planarPoints(*target_), Eigen::Vector3d::Zero()}});
+      target_changed_ = false;
+    }
+  } catch (const std::exception& e) {  // a parameter out of range, a target spanning too many cells
+    fail(output, start.allFinite() ? start : Eigen::Vector3d::Zero(), e.what());
+    return;
+  }
+  correlative_ = matcher_.match(correlative_detail::planarPoints(*input_), start, window_);
+  nr_iterations_ = 1;
+  if (!correlative_.converged) {
+    fail(output, correlative_.pose, correlative_.message);
+    return;
+  }
+  failure_.clear();
+  converged_ = true;
+  // The quantisation of the search: a uniform error over a cell and an angular step.
+  const double r = config_.grid.resolution;
+  const double step = config_.angular_step > 0.0 ? config_.angular_step : r / std::max(config_.max_range, r);
+  covariance_ = Eigen::Vector3d(r * r / 12.0, r * r / 12.0, step * step / 12.0).asDiagonal();
+  Eigen::Vector3d pose = correlative_.pose;
+  if (refinement_) {
+    refinement_->setInputSource(input_);
+    refinement_->setInputTarget(target_);
+    PointCloudSource refined;
+    refinement_->align(refined, planarTransform(pose));
+    const Eigen::Vector3d p = planarPose(refinement_->getFinalTransformation());
+    const auto* psm = dynamic_cast<const PolarScanMatching<PointSource, PointTarget>*>(refinement_.get());
+    if (refinement_->hasConverged() && p.allFinite()) {
+      pose = p;
+      if (psm) covariance_ = psm->getCovariance();
+    } else {
+      refinement_failure_ = psm ? psm->getFailureMessage() : refinement_->getClassName() + " did not converge";
+    }
+  }
+  final_transformation_ = transformation_ = planarTransform(pose);
+  pcl::transformPointCloud(output, output, final_transformation_);
+}
+
+}  // namespace polarscan

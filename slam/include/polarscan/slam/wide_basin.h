@@ -1,0 +1,47 @@
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <polarscan/correlative/correlative_scan_matcher.h>
+#include <polarscan/slam/pose2.h>
+
+namespace polarscan {
+namespace slam {
+
+/** \brief Parameters of the odometry's wide-basin stage: a correlative search (Olson 2009) of each scan
+  * against a grid of the last keyframes, around the motion prior, in a window sized by the prior's
+  * uncertainty; PSM then starts from its pose (Hess et al. 2016, Section IV: scan-to-submap matching). */
+struct WideBasinConfig {
+  /** \brief Run the stage; default true (false: PSM starts from the motion prior). */
+  bool enabled = true;
+  /** \brief The correlative matcher (grid 5 cm, sigma 5 cm, depth 5; a small pull towards the prior so that
+    * of poses a corridor cannot tell apart the prior's wins). */
+  CorrelativeMatcherConfig matcher = defaultMatcher();
+  /** \brief Keyframes in the grid, the current one and those before it [keyframes]; default 10; range >= 1. */
+  std::size_t keyframes = 10;
+  /** \brief Half-width of the window in standard deviations of the prior's uncertainty since the previous
+    * scan [sigma]; default 3; range >= 0. */
+  double sigma_count = 3.0;
+  /** \brief Bounds of the window's half-width in translation [m]; defaults 0.3 and 1.0; range
+    * 0 <= min <= max. The minimum covers odometry worse than its noise model. */
+  double min_window_translation = 0.3;
+  double max_window_translation = 1.0;
+  /** \brief The same in rotation [rad]; defaults 10 deg and 30 deg. */
+  double min_window_rotation = 10.0 * M_PI / 180.0;
+  double max_window_rotation = 30.0 * M_PI / 180.0;
+
+  /** \brief Throws std::invalid_argument naming the first parameter out of range. */
+  void validate() const;
+  /** \brief The matcher's defaults for this stage. */
+  static CorrelativeMatcherConfig defaultMatcher();
+};
+
+/** \brief The half-widths `sigma_count` standard deviations of `covariance` span, clamped to the bounds. */
+SearchWindow searchWindow(const Eigen::Matrix3d& covariance, double sigma_count, double min_translation,
+                          double max_translation, double min_rotation, double max_rotation);
+
+}  // namespace slam
+}  // namespace polarscan

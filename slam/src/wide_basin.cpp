@@ -1,0 +1,46 @@
+#include <polarscan/slam/wide_basin.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+
+#include "parameter_error.h"
+
+namespace polarscan {
+namespace slam {
+
+void WideBasinConfig::validate() const {
+  matcher.validate();
+  if (keyframes < 1) throwOutOfRange("wide basin", "keyframes", static_cast<double>(keyframes), ">= 1");
+  if (!(sigma_count >= 0.0)) throwOutOfRange("wide basin", "sigma_count", sigma_count, ">= 0");
+  if (!(min_window_translation >= 0.0 && min_window_translation <= max_window_translation) ||
+      !std::isfinite(max_window_translation))
+    throwOutOfRange("wide basin", "min_window_translation", min_window_translation, "0 <= min <= max, finite");
+  if (!(min_window_rotation >= 0.0 && min_window_rotation <= max_window_rotation) ||
+      !std::isfinite(max_window_rotation))
+    throwOutOfRange("wide basin", "min_window_rotation", min_window_rotation, "0 <= min <= max, finite");
+}
+
+CorrelativeMatcherConfig WideBasinConfig::defaultMatcher() {
+  CorrelativeMatcherConfig m;
+  m.depth = 5;
+  m.translation_penalty = 0.05;
+  m.rotation_penalty = 0.05;
+  return m;
+}
+
+SearchWindow searchWindow(const Eigen::Matrix3d& covariance, double sigma_count, double min_translation,
+                          double max_translation, double min_rotation, double max_rotation) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(covariance.topLeftCorner<2, 2>());
+  const double st = std::sqrt(std::max(0.0, eig.eigenvalues().maxCoeff()));
+  const double sr = std::sqrt(std::max(0.0, covariance(2, 2)));
+  const auto clamp = [](double v, double lo, double hi) { return std::isfinite(v) ? std::clamp(v, lo, hi) : hi; };
+  SearchWindow w;
+  w.x = w.y = clamp(sigma_count * st, min_translation, max_translation);
+  w.theta = clamp(sigma_count * sr, min_rotation, max_rotation);
+  return w;
+}
+
+}  // namespace slam
+}  // namespace polarscan
