@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 
 #include <polarscan/io/relations.h>
 #include <polarscan/slam/logged_scans.h>
@@ -83,7 +84,12 @@ int relations(const CommandLine& cl, const slam::Trajectory& trajectory, const s
   const std::string file = cl.get<std::string>("relations");
   requireInputFile(file, "--relations");
   const auto all = io::readRelations(file);
-  const slam::RelationEvaluation r = slam::evaluateRelations(trajectory, all);
+  slam::RelationEvaluation r;
+  try {
+    r = slam::evaluateRelations(trajectory, all);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(path + ": " + e.what());
+  }
   if (r.errors.empty()) throw UsageError(path + ": no relation of " + file + " has both its times in the trajectory");
   if (cl.get<bool>("json")) {
     JsonObject json;
@@ -115,14 +121,20 @@ int keyframes(const CommandLine& cl, const slam::Trajectory& trajectory, const s
   const std::string file = cl.get<std::string>("keyframes");
   requireInputFile(file, "--keyframes");
   const slam::ScanLog log = slam::readKeyframeScans(file);
+  std::vector<double> log_times;
+  for (const auto& s : log.scans) log_times.push_back(s.frame.timestamp);
+  // By time where it can pair them; five of the eight Radish logs print times with 6 significant digits
+  // (1.13486e+09), and their keyframes are paired by scan index.
+  slam::ScanPoses paired;
+  try {
+    paired = slam::associateScans(trajectory, log_times);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(path + " against " + file + ": " + e.what());
+  }
   std::vector<slam::Pose2> estimate, truth;
-  // Paired by order when the counts agree (some logs print times with 6 significant digits: 1.13486e+09),
-  // else by time.
-  const bool by_order = trajectory.poses.size() == log.scans.size();
   for (std::size_t k = 0; k < log.scans.size(); ++k) {
-    const long i = by_order ? static_cast<long>(k) : io::findNearestTimestamp(trajectory.times, log.scans[k].frame.timestamp);
-    if (i < 0) continue;
-    estimate.push_back(trajectory.poses[i]);
+    if (paired.pose[k] < 0) continue;
+    estimate.push_back(trajectory.poses[paired.pose[k]]);
     truth.push_back(*log.scans[k].reference);
   }
   if (estimate.size() < 2)
@@ -135,12 +147,13 @@ int keyframes(const CommandLine& cl, const slam::Trajectory& trajectory, const s
     JsonObject json;
     json.addString("trajectory", path).addString("keyframes", file)
         .addInteger("poses", static_cast<std::int64_t>(estimate.size()))
+        .addString("paired", paired.reason)
         .addRaw("ate", a.str()).addRaw("rpe", statisticsJson(rpe).str());
     std::cout << json.str() << std::endl;
     return kExitOk;
   }
-  std::printf("# trajectory %s against the GMapping-corrected poses of %s: %zu of %zu keyframes\n", path.c_str(),
-              file.c_str(), estimate.size(), log.scans.size());
+  std::printf("# trajectory %s against the GMapping-corrected poses of %s: %zu of %zu keyframes, paired %s\n",
+              path.c_str(), file.c_str(), estimate.size(), log.scans.size(), paired.reason.c_str());
   std::printf("ate_rmse_m %.4f\nate_mean_m %.4f\nate_max_m  %.4f\n", ate.rmse, ate.mean, ate.max);
   std::printf("%-12s %8s %10s %10s %10s %10s %10s\n", "metric", "count", "mean_t_cm", "std_t_cm", "max_t_cm",
               "mean_r_deg", "std_r_deg");
@@ -151,8 +164,9 @@ int keyframes(const CommandLine& cl, const slam::Trajectory& trajectory, const s
 
 void addTrajectoryEvalOptions(CommandLine& cl) {
   cl.options()("trajectory", po::value<std::string>(),
-               "evaluate a trajectory (t x y theta per line, as polarscan odometry/slam write it) instead of "
-               "methods: against --relations REL (all relations, Kuemmerle metric) or --keyframes LOG (ATE, RPE)")
+               "evaluate a trajectory (t x y theta scan per line, as polarscan odometry/slam write it; t x y theta "
+               "read too) instead of methods: against --relations REL (all relations, Kuemmerle metric) or "
+               "--keyframes LOG (ATE, RPE; paired by time, or by scan index where the times repeat or go back)")
       ("consistency", po::value<std::string>(),
        "with --trajectory and --relations: the CARMEN LOG of the scans; also print how consistently the "
        "trajectory and the chained local relations lay the scans on each other (mean point-to-line distance)");

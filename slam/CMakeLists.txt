@@ -13,6 +13,7 @@ polarscan_add_library(slam
     src/scan_refinement.cpp
     src/scan_deskew.cpp
     src/map_consistency.cpp
+    src/timestamps.cpp
   DEPENDS polarscan::robust polarscan::registration Eigen3::Eigen)
 target_link_libraries(polarscan_slam PRIVATE Ceres::ceres)
 

@@ -193,7 +193,8 @@ int runEval(const std::vector<std::string>& args) {
                  "                     corrected poses as truth, raw ODOM lines as guess (see docs/evaluation.md)\n"
                  "  --bag --stationary every scan of a still scanner against the first: the error is the motion\n"
                  "  --trajectory FILE  a trajectory of polarscan odometry/slam: relation errors on all relations\n"
-                 "                     (--relations), or ATE and RPE against a keyframe log's poses (--keyframes)\n"
+                 "                     (--relations), or ATE and RPE against a keyframe log's poses (--keyframes),\n"
+                 "                     paired by time, or by scan index where the times repeat or go back\n"
                  "A pair, relation or scan that cannot be read is skipped (listed in the summary) and the rest\n"
                  "is evaluated. Exit status: 0 done, 2 bad input or usage, 3 done but some inputs were skipped.");
   cl.options()

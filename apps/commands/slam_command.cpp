@@ -13,6 +13,7 @@
 #include <polarscan/slam/map_files.h>
 #include <polarscan/slam/occupancy_grid.h>
 #include <polarscan/slam/slam.h>
+#include <polarscan/slam/timestamps.h>
 #include <polarscan/slam/trajectory.h>
 
 #include "cli_options.h"
@@ -200,22 +201,36 @@ int run(const std::vector<std::string>& args, bool closures) {
                  "(LOG | --bag BAG --topic T | --keyframes LOG) --out DIR [--matcher M] [--keyframe-distance M] "
                  "[--keyframe-angle DEG]" + std::string(closures ? " [--search-radius M] [--max-candidates N]" : ""),
                  closures ? "Keyframe odometry plus loop closures in a Ceres pose graph (docs/slam.md). Writes\n"
-                            "DIR/trajectory.tsv (t x y theta per scan), DIR/trajectory.tum, the occupancy grid\n"
-                            "DIR/map.pgm + DIR/map.yaml (ROS map_server), DIR/map.png and DIR/map.svg (with the\n"
-                            "trajectory and the accepted closures). Exit status: 0 done, 2 bad input or usage."
+                            "DIR/trajectory.tsv (t x y theta scan: time, pose and scan index per scan),\n"
+                            "DIR/trajectory.tum, the occupancy grid DIR/map.pgm + DIR/map.yaml (ROS map_server),\n"
+                            "DIR/map.png and DIR/map.svg (with the trajectory and the accepted closures). Where the\n"
+                            "log's timestamps repeat or go back, scan order stands in for time (said on stderr).\n"
+                            "Exit status: 0 done, 2 bad input or usage."
                           : "Keyframe odometry: every scan matched against the current keyframe from the log's\n"
-                            "odometry (else constant velocity). Writes DIR/trajectory.tsv (t x y theta per scan; the\n"
-                            "first scan at the log's first pose, or at the origin) and DIR/trajectory.tum; with the\n"
-                            "log's odometry also DIR/log_odometry.tsv. Exit status: 0 done, 2 bad input or usage.");
+                            "odometry (else constant velocity). Writes DIR/trajectory.tsv (t x y theta scan: time,\n"
+                            "pose and scan index per scan; the first scan at the log's first pose, or at the origin)\n"
+                            "and DIR/trajectory.tum; with the log's odometry also DIR/log_odometry.tsv. Where the\n"
+                            "log's timestamps repeat or go back, scan order stands in for time (said on stderr).\n"
+                            "Exit status: 0 done, 2 bad input or usage.");
   addInputOptions(cl);
   if (closures)
     cl.options()
         ("search-radius", po::value<double>()->default_value(2.0), "loop candidates within this distance (+3 sigma) [m]")
         ("max-candidates", po::value<std::size_t>()->default_value(5), "loop candidates verified per keyframe");
   if (!cl.parse(args)) return kExitOk;
-  const slam::SlamConfig config = slamConfig(cl, closures);
+  slam::SlamConfig config = slamConfig(cl, closures);
   const std::string dir = outputDirectory(cl);
   const slam::ScanLog log = readInput(cl);
+  std::vector<double> times;
+  for (const auto& s : log.scans) times.push_back(s.frame.timestamp);
+  const slam::TimestampCheck clock = slam::checkTimestamps(times);
+  if (!clock.usable()) {
+    config.odometry.use_timestamps = false;
+    std::fprintf(stderr,
+                 "polarscan %s: %s: %s; scan order is used instead (constant velocity per scan, no deskewing; "
+                 "trajectory.tsv keys each pose by its scan index, trajectory.tum is timed by it)\n",
+                 name, log.source.c_str(), clock.describe().c_str());
+  }
 
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   const auto start = std::chrono::steady_clock::now();

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <polarscan/slam/timestamps.h>
+
 namespace polarscan {
 namespace slam {
 
@@ -51,16 +53,19 @@ void OdometryConfig::validate() const {
 }
 
 KeyframeOdometry::KeyframeOdometry(const OdometryConfig& config)
-    : config_((config.validate(), config)), matcher_(boundedMatcher(config)), local_map_(config.local_map) {}
+    : config_((config.validate(), config)),
+      matcher_(boundedMatcher(config)),
+      local_map_(config.local_map),
+      timed_(config.use_timestamps) {}
 
 std::optional<Pose2> KeyframeOdometry::constantVelocityPrior(double timestamp) const {
   const std::size_t n = scans_.size();
   if (n < 2) return std::nullopt;
-  // The last motion, scaled to this scan's time step.
+  // The last motion, scaled to this scan's time step (in scan order: one scan's motion per scan).
   const Pose2 last = scanPose(n - 1);
   const double dt_last = scans_[n - 1].timestamp - scans_[n - 2].timestamp;
   const double dt = timestamp - scans_[n - 1].timestamp;
-  const double scale = dt_last > 0.0 && dt >= 0.0 ? std::min(dt / dt_last, 3.0) : 1.0;
+  const double scale = timed_ ? std::min(dt / dt_last, 3.0) : 1.0;
   return compose(last, scale * between(scanPose(n - 2), last));
 }
 
@@ -167,6 +172,7 @@ bool KeyframeOdometry::add(const ScanFrame& frame) {
     last_odometry_ = frame.odometry;
     return true;
   }
+  if (!timestampFollows(scans_.back().timestamp, frame.timestamp)) timed_ = false;  // scan order from here on
   const std::size_t k = keyframes_.size() - 1;
   const Keyframe& keyframe = keyframes_[k];
   // The odometry since the keyframe, where both scans have it.
@@ -199,7 +205,7 @@ bool KeyframeOdometry::add(const ScanFrame& frame) {
     const Pose2 previous = scanPose(scans_.size() - 1);
     const Pose2 now = compose(keyframe.pose, m.converged ? m.pose : fallback);
     const double dt = frame.timestamp - scans_.back().timestamp;
-    const Pose2 velocity = dt > 0.0 ? Pose2(between(previous, now) / dt) : Pose2(Pose2::Zero());
+    const Pose2 velocity = timed_ ? Pose2(between(previous, now) / dt) : Pose2(Pose2::Zero());
     points = deskewedPoints(frame.scan, velocity, config_.timing, config_.refinement.max_range);
     refined = m.converged && refine(m, points, guess);
     if (refined) ++refined_;

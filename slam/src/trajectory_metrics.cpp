@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <polarscan/slam/timestamps.h>
+
 namespace polarscan {
 namespace slam {
 
@@ -35,6 +37,10 @@ ErrorStatistics errorStatistics(const std::vector<evaluation::PoseError>& errors
 
 RelationEvaluation evaluateRelations(const Trajectory& trajectory, const std::vector<io::Relation>& relations,
                                      double tolerance) {
+  const TimestampCheck check = checkTimestamps(trajectory.times);
+  if (!check.usable())
+    throw std::invalid_argument("cannot pair relations (keyed by time) with the trajectory's poses: its " +
+                                check.describe());
   RelationEvaluation out;
   for (std::size_t k = 0; k < relations.size(); ++k) {
     const io::Relation& r = relations[k];
@@ -49,6 +55,40 @@ RelationEvaluation evaluateRelations(const Trajectory& trajectory, const std::ve
     out.relation_index.push_back(k);
   }
   out.statistics = errorStatistics(out.errors);
+  return out;
+}
+
+ScanPoses associateScans(const Trajectory& trajectory, const std::vector<double>& log_times, double tolerance) {
+  ScanPoses out;
+  out.pose.assign(log_times.size(), -1);
+  const TimestampCheck log = checkTimestamps(log_times), own = checkTimestamps(trajectory.times);
+  if (log.usable() && own.usable()) {
+    out.by = ScanAssociation::kTime;
+    out.reason = "by time";
+    for (std::size_t k = 0; k < log_times.size(); ++k)
+      out.pose[k] = io::findNearestTimestamp(trajectory.times, log_times[k], tolerance);
+    return out;
+  }
+  const std::string why = log.usable() ? "the trajectory's " + own.describe() : "the log's " + log.describe();
+  if (!trajectory.scans.empty()) {
+    out.by = ScanAssociation::kScanIndex;
+    out.reason = "by scan index (" + why + ")";
+    for (std::size_t i = 0; i < trajectory.scans.size(); ++i) {
+      if (trajectory.scans[i] >= log_times.size())
+        throw std::invalid_argument("scan index " + std::to_string(trajectory.scans[i]) + " of pose " +
+                                    std::to_string(i) + " lies beyond the log's " + std::to_string(log_times.size()) +
+                                    " scans");
+      out.pose[trajectory.scans[i]] = static_cast<long>(i);
+    }
+    return out;
+  }
+  if (trajectory.poses.size() != log_times.size())
+    throw std::invalid_argument("cannot pair the poses with the log's scans: " + why + ", and the trajectory has no "
+                                "scan index column and " + std::to_string(trajectory.poses.size()) + " poses for " +
+                                std::to_string(log_times.size()) + " scans");
+  out.by = ScanAssociation::kLineOrder;
+  out.reason = "by line order (" + why + "; the trajectory has no scan index column)";
+  for (std::size_t k = 0; k < log_times.size(); ++k) out.pose[k] = static_cast<long>(k);
   return out;
 }
 

@@ -5,6 +5,6 @@ polarscan_add_test(test_slam
     test_map_consistency.cpp test_keyframe_odometry.cpp
   DEPENDS polarscan::slam polarscan::slam_io polarscan::simulation ZLIB::ZLIB)
 # The CLI commands on the bundled data (the binary's path comes in as POLARSCAN_CLI).
-polarscan_add_test(test_slam_cli SOURCES test_slam_cli.cpp DEPENDS polarscan::slam_io)
+polarscan_add_test(test_slam_cli SOURCES test_slam_cli.cpp DEPENDS polarscan::slam_io ZLIB::ZLIB)
 target_compile_definitions(test_slam_cli PRIVATE POLARSCAN_CLI="$<TARGET_FILE:polarscan>")
 add_dependencies(test_slam_cli polarscan)

@@ -1,5 +1,7 @@
 // The keyframe odometry's choice between a match and the motion priors: a match that both the log's odometry
-// and constant velocity contradict is outvoted, a match that contradicts only a stalled odometry stands.
+// and constant velocity contradict is outvoted, a match that contradicts only a stalled odometry stands; and
+// where the timestamps repeat or step back, constant velocity counts in scans.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -8,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <polarscan/slam/keyframe_odometry.h>
+#include <polarscan/slam/timestamps.h>
 
 #include "slam_scenes.h"
 
@@ -70,6 +73,76 @@ TEST(KeyframeOdometry, MatchContradictingOnlyAStalledOdometryStands) {
   EXPECT_EQ(o.failedMatches(), 0u);
   for (std::size_t i = 11; i <= 15; ++i)
     EXPECT_LT((o.scanPose(i) - truth[i]).head<2>().norm(), 0.02) << "scan " << i << " during the stall";
+}
+
+/** \brief A drive along the lower corridor without odometry, speeding up from 0.25 to 0.7 m per scan, with
+  * the timestamps `time(i)`: only constant velocity predicts each scan. */
+std::vector<ScanFrame> acceleratingDrive(double (*time)(std::size_t), std::vector<Pose2>* truth) {
+  const simulation::Scene scene = test::loopRoom();
+  const auto sensor = simulation::RangeSensor::fromModel(SensorModel::kSickLms200_181, 0.01);
+  std::mt19937 rng(5);
+  std::vector<ScanFrame> frames;
+  double x = -6.0;
+  for (std::size_t i = 0; i < 20; ++i) {
+    x += i == 0 ? 0.0 : std::min(0.2 + 0.05 * static_cast<double>(i), 0.7);
+    const Pose2 p(x, -3.25, 0.0);
+    ScanFrame f;
+    f.timestamp = time(i);
+    f.scan = simulation::castScan(scene, {p.x(), p.y(), p.z()}, sensor, &rng);
+    frames.push_back(f);
+    truth->push_back(p);
+  }
+  return frames;
+}
+
+/** \brief Tracks `frames` from the first true pose; the error of the last scan [m]. */
+double finalError(const std::vector<ScanFrame>& frames, const std::vector<Pose2>& truth, KeyframeOdometry* odometry) {
+  odometry->setOrigin(truth.front());
+  for (const ScanFrame& f : frames) odometry->add(f);
+  return (odometry->trajectory().back() - truth.back()).head<2>().norm();
+}
+
+TEST(KeyframeOdometry, RepeatedTimestampsFallBackToScanOrder) {
+  // Printed with too few digits, four scans share each timestamp (0.25 s apart, 1 s resolution). Timed by
+  // them, the step after each new timestamp is 0 s: constant velocity predicts no motion, the 0.65 m step
+  // at scan 9 exceeds the 0.5 m a match may correct, and the trajectory stalls.
+  std::vector<Pose2> truth;
+  const auto frames = acceleratingDrive([](std::size_t i) { return std::floor(static_cast<double>(i) / 4.0); }, &truth);
+  KeyframeOdometry odometry;
+  EXPECT_LT(finalError(frames, truth, &odometry), 0.1);
+  EXPECT_FALSE(odometry.timestampsUsed());
+  EXPECT_EQ(odometry.failedMatches(), 0u);
+}
+
+TEST(KeyframeOdometry, TimestampsThatStepBackFallBackToScanOrder) {
+  // 0.25 s apart, but the clock steps back 5 s at scan 8 and jumps 1000 s ahead at scan 14 (as a log's
+  // timestamps do that wrap around): timed by it, constant velocity would triple the motion at the jump.
+  std::vector<Pose2> truth;
+  const auto frames = acceleratingDrive(
+      [](std::size_t i) { return 0.25 * static_cast<double>(i) - (i >= 8 ? 5.0 : 0.0) + (i >= 14 ? 1000.0 : 0.0); }, &truth);
+  KeyframeOdometry odometry;
+  EXPECT_LT(finalError(frames, truth, &odometry), 0.1);
+  EXPECT_FALSE(odometry.timestampsUsed());
+  OdometryConfig untimed;
+  untimed.use_timestamps = false;
+  KeyframeOdometry ordered(untimed);
+  finalError(frames, truth, &ordered);
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    EXPECT_TRUE(ordered.scanPose(i).isApprox(odometry.scanPose(i), 1e-9)) << "scan " << i << ": scan order from the start";
+}
+
+TEST(Timestamps, RepeatedDecreasingAndNonFiniteAreCounted) {
+  const TimestampCheck c = checkTimestamps({1.0, 1.0, 0.5, NAN, 2.0, 3.0});
+  EXPECT_FALSE(c.usable());
+  EXPECT_EQ(c.repeated, 1u);
+  EXPECT_EQ(c.decreasing, 1u);
+  EXPECT_EQ(c.non_finite, 1u);
+  EXPECT_EQ(c.distinct, 4u);
+  EXPECT_EQ(c.first_bad, 1u);
+  EXPECT_EQ(c.describe(), "timestamps: 1 of 6 scans repeat the previous scan's time, 1 go back, 1 are not finite, "
+                          "4 distinct, the first at scan 1");
+  EXPECT_TRUE(checkTimestamps({0.0, 0.1, 0.2}).usable());
+  EXPECT_TRUE(checkTimestamps({}).usable());
 }
 
 }  // namespace

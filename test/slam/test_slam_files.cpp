@@ -62,8 +62,10 @@ TEST(TrajectoryFiles, TsvRoundTripAndTum) {
 
 TEST(TrajectoryFiles, BadLinesNameFileAndLine) {
   const std::string path = scratch("bad.tsv");
-  for (const std::string& body : {std::string("# t x y theta\n1 2 3\n"), std::string("1 0 0 0\n0.5 0 0 0\n"),
-                                  std::string("1 0 nan 0\n"), std::string("# nothing\n")}) {
+  for (const std::string& body :
+       {std::string("# t x y theta\n1 2 3\n"), std::string("1 0 nan 0\n"), std::string("# nothing\n"),
+        std::string("1 0 0 0 0.5\n"), std::string("1 0 0 0 -1\n"), std::string("1 0 0 0 3\n2 0 0 0 3\n"),
+        std::string("1 0 0 0 3\n2 0 0 0\n")}) {
     std::ofstream(path) << body;
     try {
       readTrajectoryTsv(path);
@@ -80,6 +82,61 @@ TEST(TrajectoryFiles, BadLinesNameFileAndLine) {
     EXPECT_EQ(e.line(), 2u);
   }
   EXPECT_THROW(readTrajectoryTsv(scratch("absent.tsv")), io::FormatError);
+}
+
+TEST(TrajectoryFiles, ScanIndexColumnAndTimesThatRepeatOrGoBack) {
+  // A log's own times may repeat (6 significant digits) or go back: written as they are, read back, never
+  // refused; the scan index keys each pose, and TUM, which needs increasing times, is timed by it.
+  Trajectory t = sample();
+  t.times = {7.0, 7.0, 6.5, 6.5, 8.0};
+  t.scans = {0, 2, 3, 7, 8};
+  writeTrajectoryTsv(scratch("repeat.tsv"), t);
+  const Trajectory back = readTrajectoryTsv(scratch("repeat.tsv"));
+  EXPECT_EQ(back.times, t.times);
+  EXPECT_EQ(back.scans, t.scans);
+  writeTrajectoryTum(scratch("repeat.tum"), t);
+  std::istringstream tum(slurp(scratch("repeat.tum")));
+  std::string header;
+  std::getline(tum, header);
+  EXPECT_NE(header.find("timestamp = the scan index"), std::string::npos) << header;
+  for (std::size_t scan : t.scans) {
+    double ts, rest[7];
+    tum >> ts >> rest[0] >> rest[1] >> rest[2] >> rest[3] >> rest[4] >> rest[5] >> rest[6];
+    EXPECT_EQ(ts, static_cast<double>(scan));
+  }
+  // A file of before the column (t x y theta), with a time that goes back: read, without scan indices.
+  const std::string old = scratch("old.tsv");
+  std::ofstream(old) << "# t x y theta\n1 0 0 0\n0.5 0 0 0\n";
+  const Trajectory o = readTrajectoryTsv(old);
+  EXPECT_EQ(o.times, (std::vector<double>{1.0, 0.5}));
+  EXPECT_TRUE(o.scans.empty());
+  EXPECT_EQ(o.scan(1), 1u) << "line order";
+}
+
+TEST(TrajectoryMetrics, ScansPairedByTimeElseScanIndexElseLineOrder) {
+  Trajectory t = sample();  // times 100, 100.25, ... 101
+  const std::vector<double> timed{100.0, 100.1, 100.5, 101.0};
+  ScanPoses p = associateScans(t, timed);
+  EXPECT_EQ(p.by, ScanAssociation::kTime);
+  EXPECT_EQ(p.pose, (std::vector<long>{0, -1, 2, 4}));
+  // A log stamped all alike: time pairs nothing, the scan index does.
+  const std::vector<double> alike(9, 1.13486e9);
+  t.scans = {0, 2, 3, 7, 8};
+  p = associateScans(t, alike);
+  EXPECT_EQ(p.by, ScanAssociation::kScanIndex);
+  EXPECT_EQ(p.pose, (std::vector<long>{0, -1, 1, 2, -1, -1, -1, 3, 4}));
+  EXPECT_NE(p.reason.find("8 of 9 scans repeat"), std::string::npos) << p.reason;
+  EXPECT_THROW(associateScans(t, std::vector<double>(8, 1.0)), std::invalid_argument) << "index 8 beyond 8 scans";
+  // Without the column: line order, when there is one pose per scan.
+  t.scans.clear();
+  p = associateScans(t, std::vector<double>(5, 1.0));
+  EXPECT_EQ(p.by, ScanAssociation::kLineOrder);
+  EXPECT_EQ(p.pose, (std::vector<long>{0, 1, 2, 3, 4}));
+  EXPECT_THROW(associateScans(t, alike), std::invalid_argument);
+  // The trajectory's own times going back rule time out too, and relations (keyed by time) cannot be paired.
+  t.times[3] = 99.0;
+  EXPECT_EQ(associateScans(t, {100.0, 100.25, 100.5, 100.75, 101.0}).by, ScanAssociation::kLineOrder);
+  EXPECT_THROW(evaluateRelations(t, {}), std::invalid_argument);
 }
 
 TEST(TrajectoryMetrics, AteIgnoresARigidMotionAndRelationsMatchByTime) {

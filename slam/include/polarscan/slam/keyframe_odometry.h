@@ -80,6 +80,13 @@ struct OdometryConfig {
   /** \brief When the beams are measured: the returns are deskewed with the sensor's velocity (from the
     * match against the previous scan) before the refinement and the local map; default instantaneous. */
   ScanTiming timing;
+  /** \brief Trust the scans' timestamps: scale the constant-velocity prior to each scan's time step and
+    * deskew with the velocity per second; default true. False, and from the first scan whose timestamp does
+    * not follow the previous scan's (timestampFollows(): repeated, earlier or not finite) on: scan order,
+    * the constant-velocity prior repeats the last scan-to-scan motion and the returns are not deskewed
+    * (`timing` is in seconds, which such a log does not give). `polarscan odometry` and `slam` set it false
+    * for a log whose timestamps repeat or go back anywhere (checkTimestamps(), docs/slam.md). */
+  bool use_timestamps = true;
 
   /** \brief Throws std::invalid_argument naming the first parameter out of range. */
   void validate() const;
@@ -155,6 +162,9 @@ class KeyframeOdometry {
   std::size_t fusedMatches() const { return fused_; }
   /** \brief Converged matches outvoted by the odometry and constant velocity so far (match_outlier_gate). */
   std::size_t outvotedMatches() const { return outvoted_; }
+  /** \brief False once tracking runs in scan order (OdometryConfig::use_timestamps false, or a timestamp that
+    * did not follow the previous scan's). */
+  bool timestampsUsed() const { return timed_; }
   const OdometryConfig& getConfig() const { return config_; }
 
  private:
@@ -195,6 +205,7 @@ class KeyframeOdometry {
   std::size_t refined_ = 0;
   LocalMap local_map_;
   bool local_map_stale_ = true;
+  bool timed_ = true;
 };
 
 }  // namespace slam

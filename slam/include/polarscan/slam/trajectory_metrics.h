@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include <polarscan/evaluation/metrics.h>
@@ -25,7 +26,8 @@ ErrorStatistics errorStatistics(const std::vector<evaluation::PoseError>& errors
 
 /** \brief The Kümmerle et al. (2009) relation metric of a trajectory: for every relation whose two times
   * match a pose within `tolerance` [s] (default 1 ms, range >= 0), the error of the estimated relative
-  * pose between(p(t1), p(t2)) against the relation. */
+  * pose between(p(t1), p(t2)) against the relation. Relations are keyed by time: evaluateRelations()
+  * throws std::invalid_argument when the trajectory's times repeat or go back (checkTimestamps()). */
 struct RelationEvaluation {
   std::vector<evaluation::PoseError> errors;  ///< in the relations' order (found ones only)
   std::vector<std::size_t> relation_index;     ///< the relation of each error (index into `relations`)
@@ -34,6 +36,30 @@ struct RelationEvaluation {
 };
 RelationEvaluation evaluateRelations(const Trajectory& trajectory, const std::vector<io::Relation>& relations,
                                      double tolerance = 1e-3);
+
+/** \brief How the poses of a trajectory are paired with the scans of a log (associateScans()). */
+enum class ScanAssociation {
+  kTime,       ///< nearest time: both the trajectory's and the log's times strictly increase
+  kScanIndex,  ///< the trajectory's scan index column (Trajectory::scans)
+  kLineOrder   ///< line i is scan i: a file without that column that holds one pose per scan
+};
+
+/** \brief The pose of each scan of a log in a trajectory. */
+struct ScanPoses {
+  ScanAssociation by = ScanAssociation::kTime;
+  /** \brief For each scan of the log, the index of its pose in the trajectory, or -1 where it has none. */
+  std::vector<long> pose;
+  /** \brief How and why, for the user: "by time", or e.g. "by scan index (the log's timestamps: ...)". */
+  std::string reason;
+};
+
+/** \brief Pairs the poses of `trajectory` with the scans of a log whose timestamps are `log_times` (in scan
+  * order): by time, nearest within `tolerance` [s] (default 1 ms, range >= 0), where the trajectory's and
+  * the log's times both strictly increase; else by the trajectory's scan index; else, for a file without
+  * that column, by line order when it holds one pose per scan of the log.
+  * \throws std::invalid_argument when neither time nor a scan index column applies and the counts differ,
+  *         or a scan index lies beyond the log's scans. */
+ScanPoses associateScans(const Trajectory& trajectory, const std::vector<double>& log_times, double tolerance = 1e-3);
 
 /** \brief The poses the relations within `max_gap` [s] of each other (default 2, range > 0) imply: a
   * spanning tree of the relations, breadth first from the earliest time (at the origin), each relation's
