@@ -39,6 +39,23 @@ void printStatistics(const char* label, const slam::ErrorStatistics& s) {
               kRadToDeg * s.std_rotation);
 }
 
+/** \brief The map consistency (slam::mapConsistency) of the scans `points` placed by each of `poses`, a row
+  * each. */
+void printConsistencyTable(const std::vector<std::vector<Eigen::Vector2d>>& points,
+                           const std::vector<std::pair<const char*, const std::vector<slam::Pose2>*>>& poses) {
+  std::printf("# mean distance of each scan's returns to the lines of its 3 + 3 neighbours' map, all placed by\n"
+              "# the same poses (the returns within 10 cm of a line: matched%%); and the mean shift of each scan's\n"
+              "# pose when refined against that map (point-to-line, from its pose)\n");
+  std::printf("%-12s %8s %12s %10s %10s %10s %8s\n", "poses", "scans", "mean_mm", "matched%", "shift_mm", "shift_deg",
+              "refined");
+  for (const auto& [label, placed] : poses) {
+    const slam::MapConsistency m = slam::mapConsistency(points, *placed);
+    std::printf("%-12s %8zu %12.3f %10.1f %10.2f %10.3f %8zu\n", label, m.scans, 1000.0 * m.mean_distance,
+                100.0 * static_cast<double>(m.matched) / static_cast<double>(std::max<std::size_t>(m.returns, 1)),
+                1000.0 * m.mean_shift_translation, m.mean_shift_rotation * 180.0 / M_PI, m.refined);
+  }
+}
+
 /** \brief The map consistency of `trajectory` and of the chained local relations on the chain's scans. */
 void printConsistency(const CommandLine& cl, const slam::Trajectory& trajectory,
                       const std::vector<io::Relation>& relations) {
@@ -65,19 +82,9 @@ void printConsistency(const CommandLine& cl, const slam::Trajectory& trajectory,
     estimated.push_back(trajectory.poses[i]);
     chained.push_back(chain.poses[c]);
   }
-  std::printf("# map consistency on the %zu scans the local relations chain (of %zu): mean distance of each scan's\n"
-              "# returns to the lines of its 3 + 3 neighbours' map, all placed by the same poses; and the mean\n"
-              "# shift of each scan's pose when refined against that map (point-to-line, from its pose)\n",
-              points.size(), chain.times.size());
-  std::printf("%-12s %8s %12s %10s %10s %10s %8s\n", "poses", "scans", "mean_mm", "matched%", "shift_mm", "shift_deg",
-              "refined");
-  for (const auto& [label, poses] : {std::pair<const char*, const std::vector<slam::Pose2>*>{"trajectory", &estimated},
-                                     {"relations", &chained}}) {
-    const slam::MapConsistency m = slam::mapConsistency(points, *poses);
-    std::printf("%-12s %8zu %12.3f %10.1f %10.2f %10.3f %8zu\n", label, m.scans, 1000.0 * m.mean_distance,
-                100.0 * static_cast<double>(m.matched) / static_cast<double>(std::max<std::size_t>(m.returns, 1)),
-                1000.0 * m.mean_shift_translation, m.mean_shift_rotation * 180.0 / M_PI, m.refined);
-  }
+  std::printf("# map consistency on the %zu scans the local relations chain (of %zu)\n", points.size(),
+              chain.times.size());
+  printConsistencyTable(points, {{"trajectory", &estimated}, {"relations", &chained}});
 }
 
 int relations(const CommandLine& cl, const slam::Trajectory& trajectory, const std::string& path) {
@@ -120,6 +127,8 @@ int relations(const CommandLine& cl, const slam::Trajectory& trajectory, const s
 int keyframes(const CommandLine& cl, const slam::Trajectory& trajectory, const std::string& path) {
   const std::string file = cl.get<std::string>("keyframes");
   requireInputFile(file, "--keyframes");
+  if (cl.has("consistency") && cl.get<std::string>("consistency") != file)
+    throw UsageError("--consistency with --keyframes LOG takes the same LOG (its scans are the keyframes)");
   const slam::ScanLog log = slam::readKeyframeScans(file);
   std::vector<double> log_times;
   for (const auto& s : log.scans) log_times.push_back(s.frame.timestamp);
@@ -158,6 +167,14 @@ int keyframes(const CommandLine& cl, const slam::Trajectory& trajectory, const s
   std::printf("%-12s %8s %10s %10s %10s %10s %10s\n", "metric", "count", "mean_t_cm", "std_t_cm", "max_t_cm",
               "mean_r_deg", "std_r_deg");
   printStatistics("rpe", rpe);
+  if (cl.has("consistency")) {
+    std::vector<std::vector<Eigen::Vector2d>> points;
+    for (std::size_t k = 0; k < log.scans.size(); ++k)
+      if (paired.pose[k] >= 0)
+        points.push_back(slam::deskewedPoints(log.scans[k].frame.scan, slam::Pose2::Zero(), slam::ScanTiming(), 20.0));
+    std::printf("# map consistency on the %zu keyframes\n", points.size());
+    printConsistencyTable(points, {{"trajectory", &estimate}, {"reference", &truth}});
+  }
   return kExitOk;
 }
 }  // namespace
@@ -168,8 +185,9 @@ void addTrajectoryEvalOptions(CommandLine& cl) {
                "read too) instead of methods: against --relations REL (all relations, Kuemmerle metric) or "
                "--keyframes LOG (ATE, RPE; paired by time, or by scan index where the times repeat or go back)")
       ("consistency", po::value<std::string>(),
-       "with --trajectory and --relations: the CARMEN LOG of the scans; also print how consistently the "
-       "trajectory and the chained local relations lay the scans on each other (mean point-to-line distance)");
+       "with --trajectory and --relations: the CARMEN LOG of the scans; with --keyframes LOG: the same LOG; also "
+       "print how consistently the trajectory and the chained local relations (or the log's reference poses) "
+       "lay the scans on each other (mean point-to-line distance)");
   addScanTimingOption(cl);
 }
 
@@ -199,7 +217,6 @@ int runTrajectoryEval(const CommandLine& cl) {
   requireInputFile(path, "--trajectory");
   if (cl.has("relations") == cl.has("keyframes"))
     throw UsageError("--trajectory needs exactly one of --relations REL, --keyframes LOG");
-  if (cl.has("consistency") && !cl.has("relations")) throw UsageError("--consistency LOG needs --relations REL");
   if (cl.has("log") || cl.has("pairs") || cl.has("bag"))
     throw UsageError("--trajectory takes no --log, --pairs or --bag (the trajectory holds the poses)");
   const slam::Trajectory trajectory = slam::readTrajectoryTsv(path);

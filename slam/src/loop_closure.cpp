@@ -52,7 +52,9 @@ void LoopClosureConfig::validate() const {
 
 CorrelativeMatcherConfig LoopClosureConfig::defaultCorrelative() {
   CorrelativeMatcherConfig m;
-  m.depth = 7;
+  m.grid.resolution = 0.1;  // PSM refines it: 10 cm halves the angles and quarters the grid of 5 cm
+  m.grid.sigma = 0.1;
+  m.depth = 6;              // 3.2 m blocks
   m.min_score = 0.55;
   return m;
 }
@@ -140,17 +142,20 @@ const CorrelativeScanMatcher& LoopClosureDetector::submap(const std::vector<Keyf
   return *matcher;
 }
 
+std::size_t LoopClosureDetector::anchorOf(std::size_t from, std::size_t to) const {
+  const std::size_t stride = std::max<std::size_t>(1, config_.submap_keyframes / 2);
+  return std::min((from + stride / 2) / stride * stride, to - config_.min_keyframe_gap);
+}
+
 bool LoopClosureDetector::search(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to,
                                  const Eigen::Matrix3d& accumulated, LoopClosure& closure) {
   const Pose2 guess = between(keyframes[from].pose, keyframes[to].pose);
   ++stats_.candidates;
   if (largestTranslationSigma(accumulated) <= config_.guess_search_sigma || keyframes[to].points.empty())
     return verify(keyframes, from, to, guess, accumulated, closure);
-  // Metres of drift: the best pose in the submap around `from` over a window of the uncertainty. Submaps are
-  // anchored every half submap, so that the candidates of consecutive keyframes share their grids.
+  // Metres of drift: the best pose in the submap around `from` over a window of the uncertainty.
   ++stats_.searches;
-  const std::size_t stride = std::max<std::size_t>(1, config_.submap_keyframes / 2);
-  const std::size_t anchor = std::min((from + stride / 2) / stride * stride, to - config_.min_keyframe_gap);
+  const std::size_t anchor = anchorOf(from, to);
   std::size_t first = 0, last = 0;
   const CorrelativeScanMatcher& matcher = submap(keyframes, anchor, to, first, last);
   const SearchWindow window =
@@ -219,7 +224,13 @@ std::vector<LoopClosure> LoopClosureDetector::detect(const std::vector<Keyframe>
   std::vector<LoopClosure> closures;
   if (keyframes.empty()) return closures;
   const std::size_t k = keyframes.size() - 1;
+  std::vector<std::size_t> anchors;  // submaps searched by branch and bound for this keyframe, each once
   for (const auto& candidate : candidates(keyframes, odometry)) {
+    if (largestTranslationSigma(candidate.second) > config_.guess_search_sigma) {
+      const std::size_t anchor = anchorOf(candidate.first, k);
+      if (std::find(anchors.begin(), anchors.end(), anchor) != anchors.end()) continue;
+      anchors.push_back(anchor);
+    }
     LoopClosure closure;
     if (search(keyframes, candidate.first, k, candidate.second, closure))
       closures.push_back(closure);

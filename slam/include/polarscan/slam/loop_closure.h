@@ -42,7 +42,8 @@ struct LoopClosureConfig {
     * min_window_*, and PSM verifies from the best pose; at or below it, PSM verifies from the guess alone;
     * default 0.25 (PSM converges from about 0.5 m); range > 0. */
   double guess_search_sigma = 0.25;
-  /** \brief The branch and bound search (grid 5 cm, sigma 5 cm, depth 7: 3.2 m blocks; min_score 0.55). */
+  /** \brief The branch and bound search (grid 10 cm, sigma 10 cm, depth 6: 3.2 m blocks; min_score 0.55). A
+    * candidate whose submap another candidate of the same keyframe shares is searched once. */
   CorrelativeMatcherConfig correlative = defaultCorrelative();
   /** \brief Keyframes of a candidate's submap, centred on it [keyframes]; default 10; range >= 1. */
   std::size_t submap_keyframes = 10;
@@ -150,6 +151,9 @@ class LoopClosureDetector {
     * and the refinement. */
   bool verify(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to, const Pose2& guess,
               const Eigen::Matrix3d& guess_covariance, LoopClosure& closure);
+  /** \brief The keyframe a submap around candidate `from` is anchored at: submaps start every half submap, so
+    * that the candidates of consecutive keyframes share their grids. */
+  std::size_t anchorOf(std::size_t from, std::size_t to) const;
   /** \brief The branch and bound matcher of the submap around `from` (cached), and the submap's keyframes. */
   const CorrelativeScanMatcher& submap(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to,
                                        std::size_t& first, std::size_t& last);
