@@ -103,6 +103,37 @@ void CorrelativeScanMatcher::setReference(const std::vector<PlacedScan>& scans) 
   grid_ = std::move(grid);
 }
 
+std::vector<Eigen::Vector2d> CorrelativeScanMatcher::usedReturns(const std::vector<Eigen::Vector2d>& points,
+                                                                double& farthest) const {
+  const double r = config_.grid.resolution;
+  std::vector<Eigen::Vector2d> used;
+  std::unordered_set<std::int64_t> seen;
+  farthest = 0.0;
+  for (const Eigen::Vector2d& p : points) {
+    const double range = p.norm();
+    if (!std::isfinite(range) || range > config_.max_range) continue;
+    const std::int64_t key = (static_cast<std::int64_t>(std::floor(p.x() / r)) << 32) ^
+                             static_cast<std::int64_t>(static_cast<std::uint32_t>(std::floor(p.y() / r)));
+    if (!seen.insert(key).second) continue;
+    used.push_back(p);
+    farthest = std::max(farthest, range);
+  }
+  return used;
+}
+
+double CorrelativeScanMatcher::score(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector3d& pose) const {
+  double farthest = 0.0;
+  const std::vector<Eigen::Vector2d> used = usedReturns(points, farthest);
+  if (!grid_ || used.empty() || !pose.allFinite()) return 0.0;
+  const double r = grid_->resolution(), c = std::cos(pose.z()), s = std::sin(pose.z());
+  const Eigen::Vector2d& o = grid_->origin();
+  double sum = 0.0;
+  for (const Eigen::Vector2d& p : used)
+    sum += grid_->value(static_cast<int>(std::floor((pose.x() + c * p.x() - s * p.y() - o.x()) / r)),
+                        static_cast<int>(std::floor((pose.y() + s * p.x() + c * p.y() - o.y()) / r)));
+  return sum / (255.0 * used.size());
+}
+
 CorrelativeMatch CorrelativeScanMatcher::match(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector3d& guess,
                                                const SearchWindow& window) const {
   CorrelativeMatch result;
@@ -122,19 +153,8 @@ CorrelativeMatch CorrelativeScanMatcher::match(const std::vector<Eigen::Vector2d
     return result;
   }
   const double r = grid_->resolution();
-  // One return per cell of the scan's own frame, within max_range.
-  std::vector<Eigen::Vector2d> used;
-  std::unordered_set<std::int64_t> seen;
   double farthest = 0.0;
-  for (const Eigen::Vector2d& p : points) {
-    const double range = p.norm();
-    if (!std::isfinite(range) || range > config_.max_range) continue;
-    const std::int64_t key = (static_cast<std::int64_t>(std::floor(p.x() / r)) << 32) ^
-                             static_cast<std::int64_t>(static_cast<std::uint32_t>(std::floor(p.y() / r)));
-    if (!seen.insert(key).second) continue;
-    used.push_back(p);
-    farthest = std::max(farthest, range);
-  }
+  const std::vector<Eigen::Vector2d> used = usedReturns(points, farthest);
   result.points = used.size();
   if (used.empty()) {
     result.message = "no return within " + std::to_string(config_.max_range) + " m to match";

@@ -160,17 +160,16 @@ void KeyframeOdometry::rebuildLocalMap() {
   local_map_stale_ = false;
 }
 
-Pose2 KeyframeOdometry::wideBasinStart(const std::vector<Eigen::Vector2d>& points, const Pose2& start,
-                                       const Eigen::Matrix3d& covariance) {
+CorrelativeMatch KeyframeOdometry::wideBasin(const std::vector<Eigen::Vector2d>& points, const Pose2& start,
+                                             const Eigen::Matrix3d& covariance) {
   if (local_map_stale_) rebuildLocalMap();
   const WideBasinConfig& w = config_.wide_basin;
   const CorrelativeMatch c =
       wide_basin_.match(points, start,
                         searchWindow(covariance, w.sigma_count, w.min_window_translation, w.max_window_translation,
                                      w.min_window_rotation, w.max_window_rotation));
-  if (!c.converged) return start;
-  ++wide_basin_moves_;
-  return c.pose;
+  if (c.converged) ++wide_basin_moves_;
+  return c;
 }
 
 bool KeyframeOdometry::refine(ScanMatch& m, const std::vector<Eigen::Vector2d>& points, const Pose2& prior) {
@@ -215,11 +214,19 @@ bool KeyframeOdometry::add(const ScanFrame& frame) {
   for (std::size_t i = 0; i < priors.size(); ++i) {
     const Pose2 prior = between(keyframe.pose, priors[i]);
     const bool from_odometry = i == 0 && frame.odometry && last_odometry_;
-    const Pose2 start =
-        wide ? wideBasinStart(returns, prior, priorCovariance(between(last, priors[i]), from_odometry)) : prior;
-    const ScanMatch candidate = matcher_.match(frame.scan, start);
+    const CorrelativeMatch map =
+        wide ? wideBasin(returns, prior, priorCovariance(between(last, priors[i]), from_odometry)) : CorrelativeMatch();
+    const ScanMatch candidate = matcher_.match(frame.scan, map.converged ? map.pose : prior);
     if (!candidate.converged) continue;
-    if (odometry_motion && last_odometry_ && outvotedByPriors(candidate, *odometry_motion, frame.timestamp)) {
+    // The wide basin searched the map around the prior: a match that agrees with it, where the prior lays the
+    // scan clearly worse on the map, has the map's vote against the priors.
+    const WideBasinConfig& w = config_.wide_basin;
+    const bool map_votes = map.converged &&
+                           (candidate.pose.head<2>() - map.pose.head<2>()).norm() <= w.agreement_translation &&
+                           std::abs(wrapAngle(candidate.pose.z() - map.pose.z())) <= w.agreement_rotation &&
+                           map.score > wide_basin_.score(returns, prior) + w.vote_margin;
+    if (!map_votes && odometry_motion && last_odometry_ &&
+        outvotedByPriors(candidate, *odometry_motion, frame.timestamp)) {
       outvoted = true;
       continue;
     }

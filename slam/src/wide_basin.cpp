@@ -20,6 +20,10 @@ void WideBasinConfig::validate() const {
   if (!(min_window_rotation >= 0.0 && min_window_rotation <= max_window_rotation) ||
       !std::isfinite(max_window_rotation))
     throwOutOfRange("wide basin", "min_window_rotation", min_window_rotation, "0 <= min <= max, finite");
+  if (!(agreement_translation >= 0.0))
+    throwOutOfRange("wide basin", "agreement_translation", agreement_translation, ">= 0");
+  if (!(agreement_rotation >= 0.0)) throwOutOfRange("wide basin", "agreement_rotation", agreement_rotation, ">= 0");
+  if (!(vote_margin >= 0.0)) throwOutOfRange("wide basin", "vote_margin", vote_margin, ">= 0");
 }
 
 CorrelativeMatcherConfig WideBasinConfig::defaultMatcher() {

@@ -90,9 +90,16 @@ class CorrelativeScanMatcher {
   CorrelativeMatch match(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector3d& guess,
                          const SearchWindow& window) const;
 
+  /** \brief The score of `points` at `pose`, without the distance penalty: the mean probability of the
+    * returns within max_range, one per cell as match() takes them [0, 1]; 0 without a reference or return. */
+  double score(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector3d& pose) const;
+
   const CorrelativeMatcherConfig& getConfig() const { return config_; }
 
  private:
+  /** \brief The returns match() scores (range cap, one per cell) and the farthest one's range. */
+  std::vector<Eigen::Vector2d> usedReturns(const std::vector<Eigen::Vector2d>& points, double& farthest) const;
+
   CorrelativeMatcherConfig config_;
   std::shared_ptr<const ProbabilityGrid> grid_;
   std::shared_ptr<const MaxGridPyramid> pyramid_;

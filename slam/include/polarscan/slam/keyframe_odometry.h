@@ -197,9 +197,9 @@ class KeyframeOdometry {
   /** \brief Rebuilds the local map and the wide basin's grid around the current keyframe from the keyframes'
     * current poses. */
   void rebuildLocalMap();
-  /** \brief The start of PSM from the motion prior `start` (current keyframe frame): the wide basin's pose
-    * when its search converged, else `start`. */
-  Pose2 wideBasinStart(const std::vector<Eigen::Vector2d>& points, const Pose2& start, const Eigen::Matrix3d& covariance);
+  /** \brief The wide basin's match from the motion prior `start` (current keyframe frame). */
+  CorrelativeMatch wideBasin(const std::vector<Eigen::Vector2d>& points, const Pose2& start,
+                                 const Eigen::Matrix3d& covariance);
 
   OdometryConfig config_;
   ScanMatcher matcher_;

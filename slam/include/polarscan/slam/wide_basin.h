@@ -29,9 +29,19 @@ struct WideBasinConfig {
     * 0 <= min <= max. The minimum covers odometry worse than its noise model. */
   double min_window_translation = 0.3;
   double max_window_translation = 1.0;
-  /** \brief The same in rotation [rad]; defaults 10 deg and 30 deg. */
+  /** \brief The same in rotation [rad]; defaults 10 deg and 45 deg (wheel odometry that turns 30 deg wrong
+    * in a keyframe step: the Radish csail log). */
   double min_window_rotation = 10.0 * M_PI / 180.0;
-  double max_window_rotation = 30.0 * M_PI / 180.0;
+  double max_window_rotation = 45.0 * M_PI / 180.0;
+  /** \brief A match within agreement_translation [m] and agreement_rotation [rad] of the wide basin's pose,
+    * whose score beats the score of the motion prior by more than vote_margin [fraction], has the map's vote:
+    * the odometry and constant velocity do not outvote it (OdometryConfig::match_outlier_gate). Where the prior
+    * lays the scan on the map nearly as well (a crowd walking with the robot says "no motion", the walls
+    * say the odometry is right), the priors still outvote it; defaults 0.15 m (three cells), 3 deg, 0.1;
+    * ranges >= 0. */
+  double agreement_translation = 0.15;
+  double agreement_rotation = 3.0 * M_PI / 180.0;
+  double vote_margin = 0.1;
 
   /** \brief Throws std::invalid_argument naming the first parameter out of range. */
   void validate() const;
