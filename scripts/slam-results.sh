@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # The SLAM part of scripts/results.sh (issue 9): MIT CSAIL (bundled whole log) on all 1172 relations for the
-# log's odometry, PSM odometry and SLAM, and the choices of docs/slam.md one at a time; the Radish logs
-# acapulco and edmonton (../shared/data or $POLARSCAN_SHARED_DATA): ATE and RPE against GMapping's corrected
-# poses for the log's odometry, odometry and SLAM with psm, psm+moved and psm+linear+moved, and their maps
-# (docs/figures/slam-<log>-<matcher>.png, the paper's Fig. 17 side by side in the README).
+# log's odometry, PSM odometry and SLAM, and the choices of docs/slam.md one at a time; the eight Radish
+# keyframe logs (../shared/data or $POLARSCAN_SHARED_DATA): ATE, RPE and map consistency against GMapping's
+# corrected poses for the log's odometry, PSM odometry and SLAM, our map beside GMapping's
+# (docs/figures/slam-<log>.png, slam-<log>-gmapping.png), and SLAM with psm, psm+moved and psm+linear+moved on
+# the crowded acapulco and edmonton (docs/figures/slam-<log>-<matcher>.png, the paper's Fig. 17).
 #
-# usage: scripts/slam-results.sh    (build first: scripts/build.sh; about 2 minutes)
+# usage: scripts/slam-results.sh    (build first: scripts/build.sh; about 15 minutes on 2 cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/results-common.sh
@@ -39,36 +40,45 @@ cp "$work/mit/map.svg" "$figs/slam-mit-csail.svg"
   done
 } >"$out/slam-mit-csail-choices.txt"
 
-# 2. Radish: acapulco and edmonton (crowded), keyframes of the GMapping-corrected logs.
+# 2. Radish: every GMapping-corrected keyframe log. ATE and RPE against GMapping's corrected poses, the map
+# consistency of our poses and of GMapping's on the same scans, and both maps with the same grid writer
+# (docs/figures/slam-<log>.png, slam-<log>-gmapping.png); then the paper's Fig. 17 matchers on the crowded
+# acapulco and edmonton, and the outlier gate sweep.
 if [ -d "$shared/radish-corrected" ]; then
   {
-    echo "# Radish keyframe logs: ATE (after rigid alignment) and RPE (consecutive keyframes) against GMapping's corrected poses"
-    printf "%-10s %-26s %10s %10s %10s %10s\n" log trajectory ate_rmse_m rpe_t_cm rpe_r_deg closures
-    for name in acapulco edmonton; do
+    echo "# Radish keyframe logs: ATE (after rigid alignment) and RPE (consecutive keyframes) against GMapping's corrected"
+    echo "# poses; consistency: mean distance [mm] of each keyframe's returns to its 3 + 3 neighbours' lines (matched %)"
+    printf "%-18s %-22s %10s %10s %10s %14s %14s %10s %8s\n" log trajectory ate_rmse_m rpe_t_cm rpe_r_deg consistency_mm gmapping_mm closures time_s
+    for name in acapulco belgioioso csail edmonton fhw freiburg-campus infinite-corridor orebro; do
       kf="$shared/radish-corrected/$name-corrected.log.gz"
-      "$bin" odometry --keyframes "$kf" --out "$work/$name-odo" --quiet
-      row() {
-        "$bin" eval --trajectory "$2" --keyframes "$kf" |
-          awk -v lg="$name" -v t="$1" -v c="$3" '$1 == "ate_rmse_m" { ate = $2 } $1 == "rpe" { printf "%-10s %-26s %10.3f %10s %10s %10s\n", lg, t, ate, $3, $6, c }'
+      row() {  # label trajectory closures time
+        "$bin" eval --trajectory "$2" --keyframes "$kf" --consistency "$kf" |
+          awk -v lg="$name" -v t="$1" -v c="$3" -v s="$4" '
+            $1 == "ate_rmse_m" { ate = $2 } $1 == "rpe" { rt = $3; rr = $6 }
+            $1 == "trajectory" && NF == 8 { ours = sprintf("%.2f (%s%%)", $3, $4) }
+            $1 == "reference" && NF == 8 { ref = sprintf("%.2f (%s%%)", $3, $4) }
+            END { printf "%-18s %-22s %10.3f %10s %10s %14s %14s %10s %8s\n", lg, t, ate, rt, rr, ours, ref, c, s }'
       }
-      row "log odometry" "$work/$name-odo/log_odometry.tsv" "-"
-      for matcher in psm psm+moved psm+linear+moved; do
-        "$bin" odometry --keyframes "$kf" --matcher "$matcher" --out "$work/$name-$matcher-odo" --quiet
-        row "odometry $matcher" "$work/$name-$matcher-odo/trajectory.tsv" "-"
-        closures=$("$bin" slam --keyframes "$kf" --matcher "$matcher" --out "$work/$name-$matcher" | awk '$1 == "closures" { print $2 }')
-        row "slam $matcher" "$work/$name-$matcher/trajectory.tsv" "$closures"
-        cp "$work/$name-$matcher/map.png" "$figs/slam-$name-$matcher.png"
-      done
+      "$bin" odometry --keyframes "$kf" --matcher psm+moved --out "$work/$name-odo" --quiet
+      [ -f "$work/$name-odo/log_odometry.tsv" ] && row "log odometry" "$work/$name-odo/log_odometry.tsv" - -
+      row "odometry psm+moved" "$work/$name-odo/trajectory.tsv" - -
+      summary=$("$bin" slam --keyframes "$kf" --matcher psm+moved --reference-map --out "$work/$name")
+      closures=$(echo "$summary" | awk '$1 == "closures" { print $2 }')
+      seconds=$(echo "$summary" | awk '$1 == "time" { print $2 }')
+      row "slam psm+moved" "$work/$name/trajectory.tsv" "$closures" "$seconds"
+      cp "$work/$name/map.png" "$figs/slam-$name.png"
+      cp "$work/$name/reference_map.png" "$figs/slam-$name-gmapping.png"
     done
     echo
-    echo "# The same, SLAM with PSM, for other outlier gates of the keyframe odometry (--match-outlier-gate, chi^2 2 dof)"
-    printf "%-10s %-26s %10s %10s %10s %10s\n" log gate ate_rmse_m rpe_t_cm rpe_r_deg outvoted
+    echo "# Fig. 17: SLAM on the crowded logs with each matcher"
+    printf "%-18s %-22s %10s %10s %10s\n" log trajectory ate_rmse_m rpe_t_cm rpe_r_deg
     for name in acapulco edmonton; do
       kf="$shared/radish-corrected/$name-corrected.log.gz"
-      for gate in 3 5.99 9.21 13.8 30 inf; do
-        outvoted=$("$bin" slam --keyframes "$kf" --match-outlier-gate "$gate" --out "$work/$name-gate" | awk '$1 == "outvoted" { print $2 }')
-        "$bin" eval --trajectory "$work/$name-gate/trajectory.tsv" --keyframes "$kf" |
-          awk -v lg="$name" -v g="$gate" -v c="$outvoted" '$1 == "ate_rmse_m" { ate = $2 } $1 == "rpe" { printf "%-10s %-26s %10.3f %10s %10s %10s\n", lg, g, ate, $3, $6, c }'
+      for matcher in psm psm+moved psm+linear+moved; do
+        "$bin" slam --keyframes "$kf" --matcher "$matcher" --out "$work/$name-$matcher" --quiet
+        "$bin" eval --trajectory "$work/$name-$matcher/trajectory.tsv" --keyframes "$kf" |
+          awk -v lg="$name" -v t="slam $matcher" '$1 == "ate_rmse_m" { ate = $2 } $1 == "rpe" { printf "%-18s %-22s %10.3f %10s %10s\n", lg, t, ate, $3, $6 }'
+        cp "$work/$name-$matcher/map.png" "$figs/slam-$name-$matcher.png"
       done
     done
   } >"$out/slam-radish.txt"

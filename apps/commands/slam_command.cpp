@@ -54,6 +54,12 @@ void addInputOptions(CommandLine& cl) {
        "refine every match against a local map of this many keyframes (point-to-line; 0: PSM alone)")
       ("no-wide-basin", po::bool_switch(),
        "start PSM from the motion prior, without the correlative search against the last keyframes")
+      ("wide-basin-vote", po::value<double>()->default_value(slam::WideBasinConfig().vote_margin),
+       "a match that agrees with the wide basin's pose is not outvoted by the odometry and constant velocity "
+       "where it scores this much more on the map than the motion prior [fraction]; inf: never")
+      ("wide-basin-penalty", po::value<double>()->default_value(slam::WideBasinConfig::defaultMatcher().translation_penalty),
+       "the wide basin's score loses this per squared metre from the motion prior, so that along a corridor "
+       "the prior's pose wins [1/m^2]")
       ("map-resolution", po::value<double>()->default_value(0.05), "occupancy grid cell [m]")
       ("reference-map", po::bool_switch(),
        "slam: also draw reference_map.{pgm,yaml,png,svg} from the log's reference poses (a keyframe log's "
@@ -113,6 +119,8 @@ slam::SlamConfig slamConfig(const CommandLine& cl, bool closures) {
   config.odometry.match_outlier_gate = cl.get<double>("match-outlier-gate");
   config.odometry.refinement_keyframes = cl.get<std::size_t>("refine-keyframes");
   config.odometry.wide_basin.enabled = !cl.get<bool>("no-wide-basin");
+  config.odometry.wide_basin.vote_margin = cl.get<double>("wide-basin-vote");
+  config.odometry.wide_basin.matcher.translation_penalty = cl.get<double>("wide-basin-penalty");
   config.odometry.timing = scanTimingOption(cl);
   if (closures) {
     config.loop_closure.search_radius = cl.get<double>("search-radius");

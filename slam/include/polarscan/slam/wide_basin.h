@@ -37,11 +37,11 @@ struct WideBasinConfig {
     * whose score beats the score of the motion prior by more than vote_margin [fraction], has the map's vote:
     * the odometry and constant velocity do not outvote it (OdometryConfig::match_outlier_gate). Where the prior
     * lays the scan on the map nearly as well (a crowd walking with the robot says "no motion", the walls
-    * say the odometry is right), the priors still outvote it; defaults 0.15 m (three cells), 3 deg, 0.1;
+    * say the odometry is right), the priors still outvote it; defaults 0.15 m (three cells), 3 deg, 0.3;
     * ranges >= 0. */
   double agreement_translation = 0.15;
   double agreement_rotation = 3.0 * M_PI / 180.0;
-  double vote_margin = 0.1;
+  double vote_margin = 0.3;
 
   /** \brief Throws std::invalid_argument naming the first parameter out of range. */
   void validate() const;
