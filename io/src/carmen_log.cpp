@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <ostream>
 #include <sstream>
+#include <string_view>
 
 #include <boost/iostreams/filter/gzip.hpp>
 #include <boost/iostreams/filtering_stream.hpp>
@@ -38,39 +39,59 @@ namespace {
 /** \brief The whitespace-separated fields of one line, with what is needed to name a bad one. */
 class Fields {
  public:
+  /** \brief Splits `text` at the characters `std::istream >> std::string` splits at in the C locale; the
+    * fields are views into `text`, which must outlive this. */
   Fields(const std::string& text, const std::string& file, std::size_t line) : file_(file), line_(line) {
-    std::istringstream in(text);
-    for (std::string f; in >> f;) fields_.push_back(std::move(f));
+    auto space = [](char c) { return c == ' ' || (c >= '\t' && c <= '\r'); };  // \t \n \v \f \r
+    const char* const end = text.data() + text.size();
+    for (const char* p = text.data(); p != end;) {
+      if (space(*p)) {
+        ++p;
+        continue;
+      }
+      const char* start = p;
+      while (p != end && !space(*p)) ++p;
+      fields_.emplace_back(start, static_cast<std::size_t>(p - start));
+    }
   }
   std::size_t size() const { return fields_.size(); }
-  const std::string& operator[](std::size_t i) const { return fields_[i]; }
+  std::string_view operator[](std::size_t i) const { return fields_[i]; }
   bool empty() const { return fields_.empty(); }
 
-  [[noreturn]] void fail(const std::string& what) const { throw FormatError(file_, line_, fields_[0] + ": " + what); }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw FormatError(file_, line_, std::string(fields_[0]) + ": " + what);
+  }
 
   /** \brief A finite number: poses, timestamps, grid parameters. */
   double number(std::size_t i, const char* name) const {
     const double v = reading(i, name);
-    if (!std::isfinite(v)) fail("field " + std::to_string(i) + " (" + name + "): expected a finite number, got '" + fields_[i] + "'");
+    if (!std::isfinite(v))
+      fail("field " + std::to_string(i) + " (" + name + "): expected a finite number, got '" + std::string(fields_[i]) + "'");
     return v;
   }
 
   /** \brief A number that may be inf or nan: a range reading (no return). */
   double reading(std::size_t i, const char* name) const {
-    const std::string& s = fields_[i];
+    const std::string_view s = fields_[i];
+    double v = 0.0;
+    // from_chars takes the decimal forms logs hold a few times faster than strtod, to the same double;
+    // what it does not take whole (a leading '+', hex, out of range) goes to strtod as before, which
+    // stops at the space or the terminating NUL after the field.
+    const auto parsed = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (parsed.ec == std::errc() && parsed.ptr == s.data() + s.size()) return v;
     char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || end != s.c_str() + s.size())  // a NUL inside the field is not its end
-      fail("field " + std::to_string(i) + " (" + name + "): expected a number, got '" + s + "'");
+    v = std::strtod(s.data(), &end);
+    if (s.empty() || end != s.data() + s.size())  // a NUL inside the field is not its end
+      fail("field " + std::to_string(i) + " (" + name + "): expected a number, got '" + std::string(s) + "'");
     return v;
   }
 
   std::size_t count(std::size_t i, const char* name) const {
-    const std::string& s = fields_[i];
+    const std::string_view s = fields_[i];
     char* end = nullptr;
-    const long long v = std::strtoll(s.c_str(), &end, 10);
-    if (s.empty() || end != s.c_str() + s.size() || v < 0)
-      fail("field " + std::to_string(i) + " (" + name + "): expected a count >= 0, got '" + s + "'");
+    const long long v = std::strtoll(s.data(), &end, 10);
+    if (s.empty() || end != s.data() + s.size() || v < 0)
+      fail("field " + std::to_string(i) + " (" + name + "): expected a count >= 0, got '" + std::string(s) + "'");
     return static_cast<std::size_t>(v);
   }
 
@@ -83,7 +104,7 @@ class Fields {
   Pose2D pose(std::size_t i, const char* name) const { return {number(i, name), number(i + 1, name), number(i + 2, name)}; }
 
  private:
-  std::vector<std::string> fields_;
+  std::vector<std::string_view> fields_;
   const std::string& file_;
   std::size_t line_;
 };
@@ -200,7 +221,7 @@ bool parseCarmenLine(const std::string& text, CarmenRecord& record, const Carmen
   if (start == std::string::npos || text[start] == '#') return false;
   const Fields f(text, file, line);
   if (f.empty()) return false;  // only whitespace the stream splits on but the test above keeps (\v, \f)
-  const std::string& key = f[0];
+  const std::string_view key = f[0];
   if (key == "FLASER") {
     record.type = CarmenMessage::kFlaser;
     parseFlaser(f, record, options);
