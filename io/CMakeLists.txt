@@ -1,7 +1,7 @@
 # polarscan::io: scan PCD files, LaserScan conversions, CARMEN logs (plain or gzip), Kümmerle relations,
 # atomic output files.
 polarscan_add_library(io
-  SOURCES src/atomic_file.cpp src/format_error.cpp src/laser_scan.cpp src/scan_pcd.cpp src/carmen_log.cpp src/relations.cpp src/keyframes.cpp
+  SOURCES src/atomic_file.cpp src/format_error.cpp src/laser_scan.cpp src/scan_pcd.cpp src/carmen_log.cpp src/relations.cpp src/keyframes.cpp src/saturation.cpp
   DEPENDS polarscan::common pcl_io Boost::iostreams)
 
 # polarscan::io_rosbag: sensor_msgs/LaserScan from ROS 1 bags (Debian's rosbag_storage, sensor_msgs).

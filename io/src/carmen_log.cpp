@@ -1,5 +1,6 @@
 #include <polarscan/io/carmen_log.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -40,7 +41,8 @@ namespace {
 class Fields {
  public:
   /** \brief Splits `text` at the characters `std::istream >> std::string` splits at in the C locale; the
-    * fields are views into `text`, which must outlive this. */
+    * fields are views into `text`, which must outlive this. (Views, not an istringstream's copies: every
+    * line is parsed twice, once by detectSaturation.) */
   Fields(const std::string& text, const std::string& file, std::size_t line) : file_(file), line_(line) {
     auto space = [](char c) { return c == ' ' || (c >= '\t' && c <= '\r'); };  // \t \n \v \f \r
     const char* const end = text.data() + text.size();
@@ -266,28 +268,84 @@ void writeFlaserLine(std::ostream& out, const CarmenRecord& record, float no_ret
   out << line.str();
 }
 
-struct CarmenLogReader::Impl {
-  std::string path;
-  CarmenLogOptions options;
+namespace {
+
+/** \brief The text of a log file, plain or gzip (recognised by its magic bytes). */
+struct LogText {
   std::ifstream file;
   boost::iostreams::filtering_istream in;
+
+  /** \throws FormatError when the file cannot be opened or is empty. */
+  explicit LogText(const std::string& path) : file(path, std::ios::binary) {
+    if (!file) throw FormatError(path, 0, "cannot open file");
+    const int first = file.get();
+    const int second = file.get();
+    if (first == std::ifstream::traits_type::eof()) throw FormatError(path, 0, "file is empty");
+    file.clear();
+    file.seekg(0);
+    if (first == 0x1f && second == 0x8b) in.push(boost::iostreams::gzip_decompressor());
+    in.push(file);
+  }
+};
+
+/** \brief Adds the value of a `PARAM robot_front_laser_max VALUE ...` line (the FLASER laser's maximum
+  * range, as GMapping's and MRPT's CARMEN readers take it) to the histogram's stated maximum. */
+void readStatedMaximum(const std::string& text, std::size_t line, SaturationHistogram& histogram) {
+  const std::size_t start = text.find_first_not_of(" \t\r");
+  if (start == std::string::npos || text.compare(start, 6, "PARAM ") != 0) return;
+  std::istringstream in(text.substr(start));
+  std::string key, name, value;
+  if (!(in >> key >> name >> value) || name != "robot_front_laser_max") return;
+  char* end = nullptr;
+  const float v = std::strtof(value.c_str(), &end);
+  if (end == value.c_str() + value.size()) histogram.addStatedMaximum(name, v, line);
+}
+
+}  // namespace
+
+// Why a first pass over the whole file rather than detection over a prefix of it: a robot may drive for
+// minutes among near walls before it first looks into open space, so the saturated readings need not be
+// in any prefix, and the scans of the prefix would have to be held back until the value is known. The
+// pass keeps nothing but the histogram (at most SaturationHistogram::kLimit / kBinWidth bins, 3.2 MB, for
+// any length of log), so memory stays bounded; it costs a second parse of the file.
+Saturation detectSaturation(const std::string& path, const SaturationDetection& detection) {
+  LogText log(path);
+  CarmenLogOptions raw;  // every reading as written: no code mapped, no cap, no detection
+  raw.no_return_values.clear();
+  raw.saturation.enabled = false;
+  SaturationHistogram histogram;
+  CarmenRecord record;
+  std::string text;
+  for (std::size_t line = 1; std::getline(log.in, text); ++line) {
+    try {
+      if (parseCarmenLine(text, record, raw, path, line)) {
+        if (record.hasScan()) histogram.add(record.scan);
+      } else {
+        readStatedMaximum(text, line, histogram);
+      }
+    } catch (const FormatError&) {
+      // a malformed line: the reader reports it with its place
+    }
+  }
+  return histogram.find(detection);  // a read error ends the pass; the reader reports it
+}
+
+struct CarmenLogReader::Impl {
+  Impl(const std::string& p, const CarmenLogOptions& o) : path(p), options(o), log(p) {}
+  std::string path;
+  CarmenLogOptions options;
+  LogText log;
+  Saturation saturation;
   std::size_t line = 0;
   std::string text;
   bool read_error = false;  ///< the stream broke: reported once, then the log ends
 };
 
-CarmenLogReader::CarmenLogReader(const std::string& path, const CarmenLogOptions& options) : impl_(new Impl) {
-  impl_->path = path;
-  impl_->options = options;
-  impl_->file.open(path, std::ios::binary);
-  if (!impl_->file) throw FormatError(path, 0, "cannot open file");
-  const int first = impl_->file.get();
-  const int second = impl_->file.get();
-  if (first == std::ifstream::traits_type::eof()) throw FormatError(path, 0, "file is empty");
-  impl_->file.clear();
-  impl_->file.seekg(0);
-  if (first == 0x1f && second == 0x8b) impl_->in.push(boost::iostreams::gzip_decompressor());
-  impl_->in.push(impl_->file);
+CarmenLogReader::CarmenLogReader(const std::string& path, const CarmenLogOptions& options)
+    : impl_(new Impl(path, options)) {
+  if (!options.saturation.enabled) return;
+  impl_->saturation = detectSaturation(path, options.saturation);
+  impl_->options.max_range = std::min(options.max_range, impl_->saturation.value);
 }
 
 CarmenLogReader::~CarmenLogReader() = default;
@@ -297,18 +355,19 @@ CarmenLogReader& CarmenLogReader::operator=(CarmenLogReader&&) noexcept = defaul
 bool CarmenLogReader::next(CarmenRecord& record) {
   Impl& d = *impl_;
   if (d.read_error) return false;
-  while (std::getline(d.in, d.text)) {
+  while (std::getline(d.log.in, d.text)) {
     ++d.line;
     if (parseCarmenLine(d.text, record, d.options, d.path, d.line)) return true;
   }
   // The gzip filter reports a truncated or corrupt stream by setting badbit, not by an exception.
-  if (d.in.bad()) {
+  if (d.log.in.bad()) {
     d.read_error = true;
     throw FormatError(d.path, d.line + 1, "read error: truncated or corrupt gzip data");
   }
   return false;
 }
 
+const Saturation& CarmenLogReader::saturation() const { return impl_->saturation; }
 const std::string& CarmenLogReader::path() const { return impl_->path; }
 std::size_t CarmenLogReader::lineNumber() const { return impl_->line; }
 

@@ -354,25 +354,30 @@ TEST(CarmenLogSharedData, FullLogsMatchTheDataReadme) {
   const std::string mit = polarscan_io_test::sharedData("mit-csail/mit-csail_FLASER.clf");
   if (mit.empty()) POLARSCAN_REQUIRE_SHARED_FILE("../shared/data/mit-csail/mit-csail_FLASER.clf");
   EXPECT_EQ(readAll(mit).size(), 1988u);
+  EXPECT_EQ(io::CarmenLogReader(mit).saturation().value, 81.91f);
 
   struct Log {
     const char* name;
     std::size_t scans, beams;
+    float saturation;  ///< the lowest reading of the cluster at the top (docs/file-formats.md)
   };
-  for (const Log& log : {Log{"acapulco", 861, 181}, Log{"belgioioso", 395, 361}, Log{"csail", 406, 361},
-                         Log{"edmonton", 340, 180}, Log{"fhw", 488, 180}, Log{"freiburg-campus", 2008, 360},
-                         Log{"infinite-corridor", 1941, 180}, Log{"orebro", 237, 181}}) {
+  for (const Log& log : {Log{"acapulco", 861, 181, 51.1f}, Log{"belgioioso", 395, 361, 81.91f},
+                         Log{"csail", 406, 361, 81.91f}, Log{"edmonton", 340, 180, 51.1f}, Log{"fhw", 488, 180, 51.05f},
+                         Log{"freiburg-campus", 2008, 360, 81.83f}, Log{"infinite-corridor", 1941, 180, 51.05f},
+                         Log{"orebro", 237, 181, 32.759f}}) {
     const std::string path = polarscan_io_test::sharedData(std::string("radish-corrected/") + log.name + "-corrected.log.gz");
     ASSERT_FALSE(path.empty()) << log.name;
     std::size_t scans = 0, finite = 0;
     io::CarmenLogReader reader(path);
+    EXPECT_EQ(reader.saturation().source, io::SaturationSource::kCluster) << log.name;
+    EXPECT_EQ(reader.saturation().value, log.saturation) << log.name << ": " << io::describe(reader.saturation());
     for (io::CarmenRecord r; reader.next(r);) {
       if (r.type != io::CarmenMessage::kFlaser) continue;
       ++scans;
       EXPECT_EQ(r.scan.ranges.size(), log.beams) << log.name;
       for (float x : r.scan.ranges) {
         finite += std::isfinite(x);
-        EXPECT_FALSE(x > 50.0f && x < 82.0f && std::abs(x - 81.91f) < 1e-3f) << log.name;
+        EXPECT_FALSE(x >= log.saturation) << log.name;  // no phantom wall at the scanner's maximum
       }
     }
     EXPECT_EQ(scans, log.scans) << log.name;

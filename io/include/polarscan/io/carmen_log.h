@@ -8,6 +8,7 @@
 
 #include <polarscan/io/format_error.h>
 #include <polarscan/io/laser_scan.h>
+#include <polarscan/io/saturation.h>
 
 namespace polarscan {
 namespace io {
@@ -56,13 +57,18 @@ struct CarmenRecord {
 /** \brief How CARMEN laser readings are interpreted. */
 struct CarmenLogOptions {
   /** \brief Readings equal to one of these (within 0.5 mm) are "no return" [m]: the scanners' maximum
-    * codes 81.91, 51.16, 51.25, 51.1, 50.0, 32.767 (see ../shared/data/README.md). */
+    * codes 81.91, 51.16, 51.25, 51.1, 50.0, 32.767 (see ../shared/data/README.md). A log may saturate at
+    * another value; `saturation` finds it. */
   std::vector<float> no_return_values{81.91f, 51.16f, 51.25f, 51.1f, 50.0f, 32.767f};
   /** \brief Readings at or above this are no return [m]; default +inf (none), range > 0. Also the
-    * range_max of the records' LaserScan. */
+    * range_max of the records' LaserScan. A CarmenLogReader lowers it to the log's saturation value. */
   float max_range = std::numeric_limits<float>::infinity();
   /** \brief Readings below this are no return [m]; default 0, range >= 0. Readings <= 0 never are returns. */
   float min_range = 0.0f;
+  /** \brief How a CarmenLogReader finds the reading the log's scanner saturates at (detectSaturation);
+    * `saturation.enabled = false` keeps only the codes above. parseCarmenLine does not use it (one line
+    * cannot show a log's saturation). */
+  SaturationDetection saturation;
 };
 
 /** \brief Bearing grid of an n-beam FLASER/LASER_READING scan by the CARMEN convention: 180 deg, first
@@ -72,6 +78,10 @@ ScanGeometry flaserGeometry(std::size_t beams);
 
 /** \brief Streams the messages of a CARMEN log (plain text or gzip, detected from the content) one line
   * at a time; never loads the whole file.
+  *
+  * Unless options.saturation.enabled is false, the constructor first finds the log's saturation value
+  * (detectSaturation, one pass over the file in bounded memory) and readings at or above it are no return
+  * (saturation() says what was found).
   *
   * \code
   * polarscan::io::CarmenLogReader reader("mit.clf");
@@ -94,6 +104,8 @@ class CarmenLogReader {
     *         A read error (truncated or corrupt gzip data) is thrown once; later calls return false. */
   bool next(CarmenRecord& record);
 
+  /** \brief What the first pass found the log to saturate at (source kNone when detection is disabled). */
+  const Saturation& saturation() const;
   /** \brief The file as given. */
   const std::string& path() const;
   /** \brief Number of lines read so far. */
@@ -103,6 +115,16 @@ class CarmenLogReader {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/** \brief The reading a CARMEN log's scanner writes when it sees nothing in range, found from the whole log
+  * (SaturationDetection): every reading of its FLASER, ROBOTLASER1 and LASER_READING messages as written
+  * (no code mapped; ROBOTLASER1 readings at or above their message's maximum_range left out) goes into a
+  * SaturationHistogram, and `PARAM robot_front_laser_max` lines into its stated maximum. The pass reads
+  * the whole file and keeps only the histogram, so its memory does not grow with the log; malformed lines
+  * and read errors are left to the reader to report.
+  * \throws FormatError when the file cannot be opened or is empty;
+  * \throws std::invalid_argument for a parameter out of its range. */
+Saturation detectSaturation(const std::string& path, const SaturationDetection& detection = SaturationDetection());
 
 /** \brief Parses one line of a CARMEN log. \return false for comments, blank lines and other messages.
   * \param file, line name the line in the error message.

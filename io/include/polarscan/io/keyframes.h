@@ -32,7 +32,8 @@ struct Keyframe {
   Pose2D odometry_delta;
 };
 
-/** \brief Streams the keyframes of a GMapping-corrected log (plain or gzip), see Keyframe. */
+/** \brief Streams the keyframes of a GMapping-corrected log (plain or gzip), see Keyframe; readings at the
+  * log's saturation value are no return, as in CarmenLogReader. */
 class KeyframeReader {
  public:
   /** \throws FormatError when the file cannot be opened or is empty. */
@@ -41,6 +42,9 @@ class KeyframeReader {
   /** \brief Reads the next keyframe. \return false at the end of the log.
     * \throws FormatError on a malformed message. */
   bool next(Keyframe& keyframe);
+
+  /** \brief The saturation value found for the log (CarmenLogReader::saturation). */
+  const Saturation& saturation() const { return reader_.saturation(); }
 
  private:
   CarmenLogReader reader_;
