@@ -107,6 +107,7 @@ void convertCarmen(const std::string& log, const CommandLine& cl, ScanDirectory&
   io::CarmenLogOptions options;
   if (cl.has("max-range")) options.max_range = cl.get<float>("max-range");
   io::CarmenLogReader reader(log, options);
+  std::cout << "saturation: " << io::describe(reader.saturation()) << "\n";
   io::CarmenRecord r;
   while (out.count() < limit && reader.next(r)) {
     if (r.hasScan()) {

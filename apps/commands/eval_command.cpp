@@ -1,5 +1,6 @@
 // `polarscan eval`: every method on a simulated pair set, a CARMEN log with relations, a GMapping keyframe
 // log or a stationary ROS bag, as a table, JSON and a per-pair file (issue 4).
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -95,6 +96,7 @@ void printTable(const EvalSet& set, const std::vector<Summary>& summaries) {
   if (set.stats.without_odometry > 0) std::printf(" (%zu without odometry: guess 0)", set.stats.without_odometry);
   if (!set.stats.skipped.empty()) std::printf(", %zu skipped (unreadable)", set.stats.skipped.size());
   std::printf("\n");
+  if (set.stats.saturation) std::printf("# saturation: %s\n", io::describe(*set.stats.saturation).c_str());
   for (const auto& skipped : set.stats.skipped)
     std::printf("# skipped %s: %s\n", skipped.item.c_str(), skipped.reason.c_str());
   std::printf("# errors are |t_est - t_true| and |theta_est - theta_true|; a failed match counts as failed and its "
@@ -133,6 +135,21 @@ std::string summaryJson(const Summary& s) {
   return json.str();
 }
 
+/** \brief {"source": "none"|"cluster"|"param", "value": m (as the log prints it) or null, "readings": n,
+  * "description": "..."}. */
+std::string saturationJson(const io::Saturation& s) {
+  char value[32] = "null";
+  if (std::isfinite(s.value)) *std::to_chars(value, value + sizeof(value) - 1, s.value).ptr = '\0';
+  JsonObject json;
+  json.addString("source", s.source == io::SaturationSource::kCluster ? "cluster"
+                           : s.source == io::SaturationSource::kParam ? "param"
+                                                                      : "none")
+      .addRaw("value", value)
+      .addInteger("readings", static_cast<std::int64_t>(s.readings))
+      .addString("description", io::describe(s));
+  return json.str();
+}
+
 void printJson(const EvalSet& set, const std::vector<Summary>& summaries) {
   std::string array;
   for (const auto& s : summaries) array += (array.empty() ? "" : ",") + summaryJson(s);
@@ -150,8 +167,9 @@ void printJson(const EvalSet& set, const std::vector<Summary>& summaries) {
       .addInteger("scan_not_found", static_cast<std::int64_t>(set.stats.scan_not_found))
       .addInteger("without_odometry", static_cast<std::int64_t>(set.stats.without_odometry))
       .addInteger("skipped", static_cast<std::int64_t>(set.stats.skipped.size()))
-      .addRaw("skipped_inputs", "[" + skipped + "]")
-      .addRaw("summaries", "[" + array + "]");
+      .addRaw("skipped_inputs", "[" + skipped + "]");
+  if (set.stats.saturation) json.addRaw("saturation", saturationJson(*set.stats.saturation));
+  json.addRaw("summaries", "[" + array + "]");
   std::cout << json.str() << std::endl;
 }
 

@@ -179,6 +179,7 @@ void printSummary(const slam::ScanLog& log, const slam::Slam& slam, double total
               "fused        %zu matches with the log's odometry\nrefined      %zu matches against the local map\n",
               log.source.c_str(), log.scans.size(), slam.keyframes().size(), slam.odometry().failedMatches(),
               slam.odometry().outvotedMatches(), slam.odometry().fusedMatches(), slam.odometry().refinedMatches());
+  if (log.saturation) std::printf("saturation   %s\n", io::describe(*log.saturation).c_str());
   if (closures) {
     const slam::LoopClosureStats& s = slam.closureStats();
     std::printf("closures     %zu accepted of %zu candidates (rejected: %zu not converged, %zu residual, %zu overlap, "

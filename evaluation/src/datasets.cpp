@@ -156,7 +156,9 @@ std::vector<EvalPair> loadRelationPairs(const std::string& log, const std::strin
   }
   std::stable_sort(scans.begin(), scans.end(),
                    [](const io::CarmenRecord& a, const io::CarmenRecord& b) { return a.timestamp < b.timestamp; });
-  return relationPairs(scans, read_relations, max_gap, limit, stats);
+  std::vector<EvalPair> pairs = relationPairs(scans, read_relations, max_gap, limit, stats);
+  if (stats) stats->saturation = reader.saturation();
+  return pairs;
 }
 
 std::vector<EvalPair> keyframePairs(const std::vector<io::Keyframe>& keyframes, std::size_t limit, LoadStats* stats) {
@@ -199,7 +201,9 @@ std::vector<EvalPair> loadKeyframePairs(const std::string& log, std::size_t limi
       if (more) keyframes.push_back(keyframe);
     });
   }
-  return keyframePairs(keyframes, limit, stats);
+  std::vector<EvalPair> pairs = keyframePairs(keyframes, limit, stats);
+  if (stats) stats->saturation = reader.saturation();
+  return pairs;
 }
 
 std::vector<EvalPair> loadStationaryBagPairs(const std::string& bag, const std::string& topic, std::size_t limit,

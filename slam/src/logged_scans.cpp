@@ -34,6 +34,7 @@ ScanLog readCarmenScans(const std::string& path, const io::CarmenLogOptions& opt
     log.scans.push_back(std::move(s));
   }
   if (log.scans.empty()) throw io::FormatError(path, 0, "no FLASER or ROBOTLASER1 scan");
+  log.saturation = reader.saturation();
   return log;
 }
 
@@ -65,6 +66,7 @@ ScanLog readKeyframeScans(const std::string& path) {
     log.scans.push_back(std::move(s));
   }
   if (log.scans.empty()) throw io::FormatError(path, 0, "no keyframe (FLASER line)");
+  log.saturation = reader.saturation();
   return log;
 }
 

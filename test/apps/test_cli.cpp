@@ -436,6 +436,45 @@ TEST_F(CliTest, ConvertBagWritesOnePcdPerLaserScan) {
   EXPECT_NE(wrong.err.find("/nothing"), std::string::npos) << wrong.err;
 }
 
+TEST_F(CliTest, ConvertEvalAndOdometrySayWhatTheLogSaturatesAt) {
+  // A keyframe log of a corridor whose ends are out of range, where the scanner writes 30.0 (no listed code).
+  std::ostringstream log;
+  int saturated = 0;
+  for (int k = 0; k < 12; ++k) {
+    const std::string pose = std::to_string(0.5 * k) + " " + std::to_string(0.1 * std::sin(k)) + " 0";
+    log << "ODOM " << pose << " 0 0 0 " << k << " host " << k << "\nFLASER 181";
+    for (int i = 0; i < 181; ++i) {
+      const double b = (i - 90) * M_PI / 180.0, wall = (b < 0 ? 2.0 : 3.0) / std::abs(std::sin(b));
+      const bool open = std::abs(b) < 0.35 || wall > 29.0;
+      saturated += open;
+      log << ' ' << (open ? 30.0 : std::round(wall * 100.0) / 100.0);
+    }
+    log << ' ' << pose << ' ' << pose << ' ' << k << " host " << k << "\n";
+  }
+  writeFile(dir_ / "corridor.log", log.str());
+  const std::string said = "30 m, a cluster of " + std::to_string(saturated) + " readings of 2172 at 30 m";
+
+  const CliResult c = run("convert " + path("corridor.log") + " --out " + path("out"));
+  ASSERT_EQ(c.status, 0) << c.err;
+  EXPECT_NE(c.out.find("saturation: " + said), std::string::npos) << c.out;
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  polarscan::io::loadScanPCD(path("out/scan_00000.pcd"), cloud);
+  ASSERT_EQ(cloud.size(), 181u);
+  EXPECT_TRUE(std::isnan(cloud[90].x));     // the open end: no return
+  EXPECT_NEAR(cloud[0].y, -2.0, 1e-4);      // the right wall
+
+  const CliResult e = run("eval --keyframes " + path("corridor.log") + " --methods psm");
+  ASSERT_EQ(e.status, 0) << e.err;
+  EXPECT_NE(e.out.find("\n# saturation: " + said), std::string::npos) << e.out;
+  const auto json = parseJson(run("eval --keyframes " + path("corridor.log") + " --methods psm --json").out);
+  EXPECT_EQ(json.get<std::string>("saturation.source"), "cluster");
+  EXPECT_EQ(json.get<double>("saturation.value"), 30.0);
+
+  const CliResult o = run("odometry --keyframes " + path("corridor.log") + " --out " + path("odometry"));
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_NE(o.out.find("\nsaturation   " + said), std::string::npos) << o.out;
+}
+
 // --- eval and render ------------------------------------------------------------------------------
 
 TEST_F(CliTest, EvalPerPairErrorsAndSuccessRatesFollowTheTruth) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,9 @@ struct LoadStats {
   /** \brief Pairs, relations and scans that could not be read, in file order. A loader given a LoadStats
     * skips them and goes on; without one it throws the first error instead. */
   std::vector<SkippedInput> skipped;
+  /** \brief What the CARMEN log was found to saturate at (io::CarmenLogReader::saturation), set by
+    * loadRelationPairs and loadKeyframePairs; absent for the other loaders. */
+  std::optional<io::Saturation> saturation;
 };
 
 /** \brief A directory in the simulator's format: DIR/truth.tsv (`id family dx dy dtheta movers`) and

@@ -25,6 +25,8 @@ struct ScanLog {
   /** \brief Where the trajectory starts: the first odometry (or reference) pose; the origin when the log
     * has no poses (a bag). */
   Pose2 origin = Pose2::Zero();
+  /** \brief What a CARMEN log was found to saturate at (io::CarmenLogReader::saturation); absent for a bag. */
+  std::optional<io::Saturation> saturation;
 };
 
 /** \brief Every FLASER/ROBOTLASER1 scan of a CARMEN log (plain or gzip) with its odometry pose
