@@ -217,6 +217,7 @@ void printSummary(const slam::ScanLog& log, const slam::Slam& slam, double total
               log.source.c_str(), log.scans.size(), slam.keyframes().size(), slam.odometry().failedMatches(),
               slam.odometry().outvotedMatches(), slam.odometry().fusedMatches(), slam.odometry().refinedMatches(),
               slam.odometry().wideBasinMoves());
+  if (log.saturation) std::printf("saturation   %s\n", io::describe(*log.saturation).c_str());
   if (closures) {
     const slam::LoopClosureStats& s = slam.closureStats();
     std::printf("closures     %zu accepted of %zu candidates, %zu searched by branch and bound (rejected: %zu score, "
