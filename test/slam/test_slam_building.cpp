@@ -1,6 +1,7 @@
 // The wide basin and the branch-and-bound closures on a simulated building: two blocks, a figure-eight path
 // driven twice with keyframes 1 m (or 30 deg) apart, people walking, and wheel odometry that drifts by
 // metres, as in the Radish keyframe logs.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -18,6 +19,8 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kRangeNoise = 0.01;  // [m]
 constexpr double kStep = 1.0;         // [m] between keyframes
+constexpr std::size_t kBlindFrom = 15;    // the first keyframe of the blind stretch
+constexpr std::size_t kBlindLength = 30;  // its keyframes
 
 simulation::Scene building(double time) {
   simulation::Scene s;
@@ -52,7 +55,7 @@ struct Run {
 
 /** The figure-eight twice (left block anticlockwise, right block clockwise), 1 m steps on the straights
   * and 30 deg steps in the corners; wheel odometry with 3 % distance noise, 2 deg noise and a 1 deg bias per
-  * step (metres of drift by the first loop's end). */
+  * step, and a blind stretch in the first lap that leaves metres of drift. */
 const Run& run() {
   static const Run r = [] {
     const std::vector<Eigen::Vector2d> corners{{0, -4}, {-12, -4}, {-12, 4}, {0, 4}, {12, 4}, {12, -4}};
@@ -87,6 +90,9 @@ const Run& run() {
       ScanFrame f;
       f.timestamp = static_cast<double>(i);
       f.scan = simulation::castScan(building(f.timestamp), {path[i].x(), path[i].y(), path[i].z()}, sensor, &rng);
+      // Blind for kBlindLength keyframes of the first lap (a crowd around the scanner): the odometry alone carries the
+      // pose there, and its drift stays until a loop closes.
+      if (i >= kBlindFrom && i < kBlindFrom + kBlindLength) std::fill(f.scan.ranges.begin(), f.scan.ranges.end(), NAN);
       f.odometry = odometry;
       out.frames.push_back(f);
       out.truth.push_back(path[i]);
@@ -118,8 +124,15 @@ TEST(SlamBuilding, WideBasinAndBranchAndBoundClosuresCloseLoopsAfterMetresOfDrif
   ASSERT_GT(odometry, 10.0 * kAteBound) << "the simulated odometry must drift by metres";
   const double full = slamAte(true, LoopClosureConfig().guess_search_sigma);
   EXPECT_LT(full, kAteBound) << "wheel odometry ATE " << odometry << " m";
-  // Without the branch and bound (PSM from the graph's guess only), the loops stay open.
-  EXPECT_GT(slamAte(true, std::numeric_limits<double>::infinity()), kAteBound);
+  // Without the branch and bound (PSM from the graph's guess only), the loops stay open; without the wide
+  // basin too.
+  const double no_search = slamAte(true, std::numeric_limits<double>::infinity());
+  const double neither = slamAte(false, std::numeric_limits<double>::infinity());
+  EXPECT_GT(no_search, kAteBound);
+  EXPECT_GT(neither, kAteBound);
+  RecordProperty("ate_m", std::to_string(odometry) + " odometry, " + std::to_string(full) + " slam, " +
+                              std::to_string(no_search) + " without branch and bound, " + std::to_string(neither) +
+                              " without either");
 }
 
 }  // namespace
