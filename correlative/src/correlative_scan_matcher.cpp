@@ -164,7 +164,8 @@ CorrelativeMatch CorrelativeScanMatcher::match(const std::vector<Eigen::Vector2d
   double step = config_.angular_step;
   if (step == 0.0)
     step = farthest > r ? std::acos(std::max(-1.0, 1.0 - r * r / (2.0 * farthest * farthest))) : window.theta + 1.0;
-  const int na = std::min(static_cast<int>(std::ceil(window.theta / step)), 100000);
+  // At most 20001 angles (a window of pi at 0.01 deg): each holds the returns' cells.
+  const int na = std::min(static_cast<int>(std::ceil(window.theta / step)), 10000);
   const int wx = static_cast<int>(std::ceil(window.x / r)), wy = static_cast<int>(std::ceil(window.y / r));
   std::vector<DiscreteScan> scans(static_cast<std::size_t>(2 * na + 1));
   const Eigen::Vector2d& o = grid_->origin();

@@ -13,8 +13,9 @@ void require(bool ok, const char* name, double value, const char* range) {
   if (!ok) throw std::invalid_argument(std::string("probability grid ") + name + " = " + std::to_string(value) +
                                        " is out of range (" + range + ")");
 }
-// Grids larger than this many cells are refused (a return at 10^6 m would allocate terabytes).
-constexpr double kMaxCells = 4e8;
+// Grids larger than this many cells are refused (a return at 10^6 m would allocate terabytes; a pyramid
+// holds depth copies).
+constexpr double kMaxCells = 5e7;
 }  // namespace
 
 void ProbabilityGridConfig::validate() const {

@@ -12,14 +12,16 @@
 namespace polarscan {
 
 namespace correlative_detail {
-/** The x, y of a cloud's points in order, NaN where a point is not finite (a polyline break). */
+/** The x, y of a cloud's points in order, NaN where a point is not finite or lies beyond `max_range` (a
+  * polyline break). */
 template <typename PointT>
-std::vector<Eigen::Vector2d> planarPoints(const pcl::PointCloud<PointT>& cloud) {
+std::vector<Eigen::Vector2d> planarPoints(const pcl::PointCloud<PointT>& cloud, double max_range) {
   std::vector<Eigen::Vector2d> points;
   points.reserve(cloud.size());
-  for (const PointT& p : cloud.points)
-    points.emplace_back(std::isfinite(p.x) && std::isfinite(p.y) ? Eigen::Vector2d(p.x, p.y)
-                                                                 : Eigen::Vector2d::Constant(std::nan("")));
+  for (const PointT& p : cloud.points) {
+    const Eigen::Vector2d q(p.x, p.y);
+    points.push_back(q.allFinite() && q.norm() <= max_range ? q : Eigen::Vector2d::Constant(std::nan("")));
+  }
   return points;
 }
 }  // namespace correlative_detail
@@ -62,14 +64,14 @@ void CorrelativeScanMatching<PointSource, PointTarget>::computeTransformation(Po
   try {
     if (target_changed_) {
       matcher_ = CorrelativeScanMatcher(config_);
-      matcher_.setReference({{correlative_detail::planarPoints(*target_), Eigen::Vector3d::Zero()}});
+      matcher_.setReference({{correlative_detail::planarPoints(*target_, config_.max_range), Eigen::Vector3d::Zero()}});
       target_changed_ = false;
     }
   } catch (const std::exception& e) {  // a parameter out of range, a target spanning too many cells
     fail(output, start.allFinite() ? start : Eigen::Vector3d::Zero(), e.what());
     return;
   }
-  correlative_ = matcher_.match(correlative_detail::planarPoints(*input_), start, window_);
+  correlative_ = matcher_.match(correlative_detail::planarPoints(*input_, config_.max_range), start, window_);
   nr_iterations_ = 1;
   if (!correlative_.converged) {
     fail(output, correlative_.pose, correlative_.message);
