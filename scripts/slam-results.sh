@@ -55,8 +55,8 @@ if [ -d "$shared/radish-corrected" ]; then
         "$bin" eval --trajectory "$2" --keyframes "$kf" --consistency "$kf" |
           awk -v lg="$name" -v t="$1" -v c="$3" -v s="$4" '
             $1 == "ate_rmse_m" { ate = $2 } $1 == "rpe" { rt = $3; rr = $6 }
-            $1 == "trajectory" && NF == 8 { ours = sprintf("%.2f (%s%%)", $3, $4) }
-            $1 == "reference" && NF == 8 { ref = sprintf("%.2f (%s%%)", $3, $4) }
+            $1 == "trajectory" && NF == 7 { ours = sprintf("%.2f (%s%%)", $3, $4) }
+            $1 == "reference" && NF == 7 { ref = sprintf("%.2f (%s%%)", $3, $4) }
             END { printf "%-18s %-22s %10.3f %10s %10s %14s %14s %10s %8s\n", lg, t, ate, rt, rr, ours, ref, c, s }'
       }
       "$bin" odometry --keyframes "$kf" --matcher psm+moved --out "$work/$name-odo" --quiet
@@ -84,5 +84,15 @@ if [ -d "$shared/radish-corrected" ]; then
   } >"$out/slam-radish.txt"
 else
   echo "slam-results: $shared/radish-corrected absent, Radish skipped" >&2
+fi
+# 3. The keyframe pairs of every Radish log: PSM and the robust pipeline with and without the wide basin
+# (psm+wide: the correlative search around the odometry guess, then PSM), after saturation detection.
+if [ -d "$shared/radish-corrected" ]; then
+  for name in acapulco belgioioso csail edmonton fhw freiburg-campus infinite-corridor orebro; do
+    echo "## $name"
+    "$bin" eval --keyframes "$shared/radish-corrected/$name-corrected.log.gz" --methods psm,psm+wide,psm+moved,psm+wide+moved |
+      grep -E "^#|^method|all "
+    echo
+  done >"$out/radish-keyframes-wide.txt"
 fi
 echo "slam-results: written to $out/slam-*.txt and $figs/slam-*.png" >&2

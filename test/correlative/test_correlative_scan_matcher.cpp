@@ -4,7 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <pcl/point_types.h>
+#include <pcl/registration/registration.h>
+
+#include <polarscan/common/planar_pose.h>
 #include <polarscan/correlative/correlative_scan_matcher.h>
+#include <polarscan/correlative/correlative_scan_matching.h>
 #include <polarscan/simulation/ray_caster.h>
 
 namespace polarscan {
@@ -103,6 +108,38 @@ TEST(CorrelativeScanMatcher, SaysWhyItFailed) {
   EXPECT_FALSE(matcher.match({}, Eigen::Vector3d::Zero(), SearchWindow()).converged);
   config.depth = 0;
   EXPECT_THROW(CorrelativeScanMatcher{config}, std::invalid_argument);
+}
+
+pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(const std::vector<Eigen::Vector2d>& points) {
+  auto c = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  for (const Eigen::Vector2d& p : points) c->push_back(pcl::PointXYZ(p.x(), p.y(), 0.0f));
+  return c;
+}
+
+TEST(CorrelativeScanMatching, IsARegistrationWhosePsmRefinementStartsFarFromTheGuess) {
+  const simulation::Scene scene = lRoom();
+  const simulation::Pose2 truth{1.2, -0.9, 25.0 * M_PI / 180.0};
+  auto wide = std::make_shared<CorrelativeScanMatching<pcl::PointXYZ, pcl::PointXYZ>>();
+  SearchWindow window;
+  window.x = window.y = 2.0;
+  window.theta = 35.0 * M_PI / 180.0;
+  wide->setSearchWindow(window);
+  const pcl::Registration<pcl::PointXYZ, pcl::PointXYZ>::Ptr registration = wide;  // where ICP goes
+  registration->setInputTarget(cloud(returns(scene, {0.0, 0.0, 0.0}, 7)));
+  registration->setInputSource(cloud(returns(scene, truth, 8)));
+  pcl::PointCloud<pcl::PointXYZ> aligned;
+  registration->align(aligned);
+  ASSERT_TRUE(registration->hasConverged()) << wide->getFailureMessage();
+  const Eigen::Vector3d pose = planarPose(registration->getFinalTransformation());
+  EXPECT_LT(std::hypot(pose.x() - truth.x, pose.y() - truth.y), 0.02) << wide->getRefinementMessage();
+  EXPECT_LT(std::abs(pose.z() - truth.theta), 0.3 * M_PI / 180.0);
+  EXPECT_TRUE(wide->getCorrelativeMatch().converged);
+  // Without a refinement the pose is the search's, to a cell.
+  wide->setRefinement(nullptr);
+  registration->align(aligned);
+  ASSERT_TRUE(registration->hasConverged());
+  EXPECT_LT(std::hypot(planarPose(registration->getFinalTransformation()).x() - truth.x,
+                       planarPose(registration->getFinalTransformation()).y() - truth.y), 0.1);
 }
 
 }  // namespace

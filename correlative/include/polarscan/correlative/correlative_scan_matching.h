@@ -20,9 +20,11 @@ namespace polarscan {
   * order, NaN for no return, or invalid beams dropped); getFinalTransformation() is the pose of the current
   * sensor in the reference frame, a rotation about z plus (x, y, 0), and the guess is read the same way.
   *
-  * Failures never throw out of align(): hasConverged() is false and getFailureMessage() says why (no
-  * return, nothing in the window scores min_score). When the correlative search converges and the
-  * refinement fails, the correlative pose stands (converged, getRefinementMessage() says why).
+  * Failures never throw out of align(): hasConverged() is false and getFailureMessage() says why. When the
+  * correlative search converges and the refinement fails, the correlative pose stands (converged,
+  * getRefinementMessage() says why); when the search finds nothing in the window (it missed the truth, too
+  * few returns score min_score), the refinement runs from the guess, and the match fails only when both
+  * fail.
   *
   * Thread safety: one matcher per thread, as PCL's registrations.
   */

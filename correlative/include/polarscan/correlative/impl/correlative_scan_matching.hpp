@@ -73,22 +73,24 @@ void CorrelativeScanMatching<PointSource, PointTarget>::computeTransformation(Po
   }
   correlative_ = matcher_.match(correlative_detail::planarPoints(*input_, config_.max_range), start, window_);
   nr_iterations_ = 1;
-  if (!correlative_.converged) {
+  if (!correlative_.converged && !refinement_) {
     fail(output, correlative_.pose, correlative_.message);
     return;
   }
-  failure_.clear();
-  converged_ = true;
   // The quantisation of the search: a uniform error over a cell and an angular step.
   const double r = config_.grid.resolution;
   const double step = config_.angular_step > 0.0 ? config_.angular_step : r / std::max(config_.max_range, r);
   covariance_ = Eigen::Vector3d(r * r / 12.0, r * r / 12.0, step * step / 12.0).asDiagonal();
+  // The refinement from the correlative pose, or from the guess where the search found nothing (the window
+  // missed the truth, or too few returns score): the wide basin helps, it never takes the local match away.
   Eigen::Vector3d pose = correlative_.pose;
+  failure_.clear();
+  converged_ = true;
   if (refinement_) {
     refinement_->setInputSource(input_);
     refinement_->setInputTarget(target_);
     PointCloudSource refined;
-    refinement_->align(refined, planarTransform(pose));
+    refinement_->align(refined, planarTransform(correlative_.converged ? pose : start));
     const Eigen::Vector3d p = planarPose(refinement_->getFinalTransformation());
     const auto* psm = dynamic_cast<const PolarScanMatching<PointSource, PointTarget>*>(refinement_.get());
     if (refinement_->hasConverged() && p.allFinite()) {
@@ -96,6 +98,10 @@ void CorrelativeScanMatching<PointSource, PointTarget>::computeTransformation(Po
       if (psm) covariance_ = psm->getCovariance();
     } else {
       refinement_failure_ = psm ? psm->getFailureMessage() : refinement_->getClassName() + " did not converge";
+      if (!correlative_.converged) {
+        fail(output, correlative_.pose, correlative_.message + "; " + refinement_failure_);
+        return;
+      }
     }
   }
   final_transformation_ = transformation_ = planarTransform(pose);
