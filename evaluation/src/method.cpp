@@ -83,10 +83,10 @@ Method parseMethod(const std::string& text) {
   const std::string wide = kWide;
   if (rest.compare(0, wide.size(), wide) == 0 && (rest.size() == wide.size() || rest[wide.size()] == '+')) {
     method.wide = true;
-    rest = rest.size() == wide.size() ? "" : rest.substr(wide.size() + 1);
-    if (rest.empty() && text.back() == '+') throw MethodError("method '" + text + "': nothing after the last '+'");
+    if (rest.size() == wide.size()) return method;
+    rest = rest.substr(wide.size() + 1);
   }
-  if (!rest.empty()) method.restore = parseInterpolationName(rest, text);
+  method.restore = parseInterpolationName(rest, text);
   return method;
 }
 

@@ -47,6 +47,18 @@ TEST(ParseMethod, ErrorsNameTheBadPart) {
   EXPECT_THROW(parseMethod("psm+"), MethodError);
   EXPECT_THROW(parseMethod("psm+linear+linear"), MethodError);
   EXPECT_THROW(parseMethod("PSM"), MethodError);
+  EXPECT_THROW(parseMethod("psm+wide+"), MethodError);
+  EXPECT_THROW(parseMethod("psm+wide+wide"), MethodError);
+}
+
+TEST(ParseMethod, WideBasinComposesWithEveryMatcherAndTheRestoration) {
+  for (const char* text : {"psm+wide", "icp+wide", "psm+wide+moved", "psm+wide+linear", "psm+wide+linear+moved"}) {
+    const Method m = parseMethod(text);
+    EXPECT_TRUE(m.wide) << text;
+    EXPECT_EQ(toString(m), text);
+  }
+  EXPECT_FALSE(parseMethod("psm+linear").wide);
+  EXPECT_NE(parseMethod("psm"), parseMethod("psm+wide"));
 }
 
 TEST(ParseMethodList, KeepsOrderAndRejectsEmptyOrDuplicateItems) {
