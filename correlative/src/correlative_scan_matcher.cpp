@@ -15,6 +15,11 @@ void require(bool ok, const char* name, double value, const char* range) {
                                        " is out of range (" + range + ")");
 }
 
+/** Guesses farther out are refused: their cells would not fit an int. */
+constexpr double kMaxCoordinate = 1e6;
+/** Windows wider are refused (their cell offsets would not fit an int at any resolution down to 1 mm). */
+constexpr double kMaxWindow = 1e3;
+
 /** A pose of the search: angle index and cell offsets from the guess, with the bound of its block. */
 struct Candidate {
   int angle = 0;
@@ -124,7 +129,9 @@ std::vector<Eigen::Vector2d> CorrelativeScanMatcher::usedReturns(const std::vect
 double CorrelativeScanMatcher::score(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector3d& pose) const {
   double farthest = 0.0;
   const std::vector<Eigen::Vector2d> used = usedReturns(points, farthest);
-  if (!grid_ || used.empty() || !pose.allFinite()) return 0.0;
+  if (!grid_ || used.empty() || !pose.allFinite() || std::abs(pose.x()) > kMaxCoordinate ||
+      std::abs(pose.y()) > kMaxCoordinate)
+    return 0.0;
   const double r = grid_->resolution(), c = std::cos(pose.z()), s = std::sin(pose.z());
   const Eigen::Vector2d& o = grid_->origin();
   double sum = 0.0;
@@ -142,14 +149,14 @@ CorrelativeMatch CorrelativeScanMatcher::match(const std::vector<Eigen::Vector2d
     result.message = "correlative match without a reference (setReference)";
     return result;
   }
-  if (!guess.allFinite()) {
-    result.message = "correlative match from a non-finite guess";
+  if (!guess.allFinite() || std::abs(guess.x()) > kMaxCoordinate || std::abs(guess.y()) > kMaxCoordinate) {
+    result.message = "correlative match from a non-finite guess or one beyond 10^6 m";
     return result;
   }
-  if (!(window.x >= 0.0 && window.y >= 0.0 && window.theta >= 0.0) || !std::isfinite(window.x) ||
-      !std::isfinite(window.y) || !std::isfinite(window.theta)) {
+  if (!(window.x >= 0.0 && window.y >= 0.0 && window.theta >= 0.0) || !(window.x <= kMaxWindow) ||
+      !(window.y <= kMaxWindow) || !std::isfinite(window.theta)) {
     result.message = "correlative search window (" + std::to_string(window.x) + ", " + std::to_string(window.y) +
-                     ", " + std::to_string(window.theta) + ") must be finite and >= 0";
+                     ", " + std::to_string(window.theta) + ") must be finite, >= 0 and at most 1000 m";
     return result;
   }
   const double r = grid_->resolution();
