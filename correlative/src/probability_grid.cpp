@@ -19,7 +19,7 @@ constexpr double kMaxCells = 5e7;
 }  // namespace
 
 void ProbabilityGridConfig::validate() const {
-  require(resolution > 0.0 && resolution <= 1.0, "resolution", resolution, "(0, 1]");
+  require(resolution >= 0.001 && resolution <= 1.0, "resolution", resolution, "[0.001, 1]");
   require(sigma > 0.0 && std::isfinite(sigma), "sigma", sigma, "> 0");
   require(max_segment_length >= 0.0 && std::isfinite(max_segment_length), "max_segment_length", max_segment_length,
           ">= 0");

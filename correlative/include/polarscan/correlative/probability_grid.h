@@ -10,7 +10,7 @@ namespace polarscan {
 /** \brief Parameters of a ProbabilityGrid (Olson 2009, Section III: the rasterised cost table). */
 struct ProbabilityGridConfig {
   /** \brief Side of a cell [m]; the finest translation step of the correlative search; default 0.05;
-    * range (0, 1]. */
+    * range [0.001, 1]. */
   double resolution = 0.05;
   /** \brief Standard deviation of the Gaussian each return (or drawn segment) is blurred by [m]: the range
     * noise plus the sampling of a surface by beams 1 m apart; default 0.05; range > 0. */
