@@ -112,13 +112,14 @@ std::vector<Eigen::Vector2d> CorrelativeScanMatcher::usedReturns(const std::vect
                                                                 double& farthest) const {
   const double r = config_.grid.resolution;
   std::vector<Eigen::Vector2d> used;
-  std::unordered_set<std::int64_t> seen;
+  std::unordered_set<std::uint64_t> seen;
   farthest = 0.0;
   for (const Eigen::Vector2d& p : points) {
     const double range = p.norm();
     if (!std::isfinite(range) || range > config_.max_range) continue;
-    const std::int64_t key = (static_cast<std::int64_t>(std::floor(p.x() / r)) << 32) ^
-                             static_cast<std::int64_t>(static_cast<std::uint32_t>(std::floor(p.y() / r)));
+    // The cell of the return (within max_range: its indices fit an int32), packed into one key.
+    const auto ix = static_cast<std::int64_t>(std::floor(p.x() / r)), iy = static_cast<std::int64_t>(std::floor(p.y() / r));
+    const std::uint64_t key = (static_cast<std::uint64_t>(ix) << 32) ^ static_cast<std::uint32_t>(iy);
     if (!seen.insert(key).second) continue;
     used.push_back(p);
     farthest = std::max(farthest, range);
