@@ -7,12 +7,13 @@
 #include <string>
 #include <unordered_set>
 
+#include "parameter_check.h"
+
 namespace polarscan {
 
 namespace {
 void require(bool ok, const char* name, double value, const char* range) {
-  if (!ok) throw std::invalid_argument(std::string("correlative ") + name + " = " + std::to_string(value) +
-                                       " is out of range (" + range + ")");
+  requireInRange(ok, "correlative", name, value, range);
 }
 
 /** Guesses farther out are refused: their cells would not fit an int. */

@@ -6,12 +6,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "parameter_check.h"
+
 namespace polarscan {
 
 namespace {
 void require(bool ok, const char* name, double value, const char* range) {
-  if (!ok) throw std::invalid_argument(std::string("probability grid ") + name + " = " + std::to_string(value) +
-                                       " is out of range (" + range + ")");
+  requireInRange(ok, "probability grid", name, value, range);
 }
 // Grids larger than this many cells are refused (a return at 10^6 m would allocate terabytes; a pyramid
 // holds depth copies).
