@@ -14,6 +14,7 @@ polarscan_add_library(slam
     src/scan_deskew.cpp
     src/map_consistency.cpp
     src/wide_basin.cpp
+    src/noise_scale.cpp
     src/timestamps.cpp
   DEPENDS polarscan::robust polarscan::correlative polarscan::registration Eigen3::Eigen)
 target_link_libraries(polarscan_slam PRIVATE Ceres::ceres)

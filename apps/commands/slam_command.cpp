@@ -217,6 +217,10 @@ void printSummary(const slam::ScanLog& log, const slam::Slam& slam, double total
               log.source.c_str(), log.scans.size(), slam.keyframes().size(), slam.odometry().failedMatches(),
               slam.odometry().outvotedMatches(), slam.odometry().fusedMatches(), slam.odometry().refinedMatches(),
               slam.odometry().wideBasinMoves());
+  const slam::NoiseScale &o = slam.odometry().odometryNoise(), &c = slam.odometry().constantVelocityNoise();
+  std::printf("noise scale  odometry x%.2f translation, x%.2f rotation (%zu samples); constant velocity x%.2f, "
+              "x%.2f (%zu samples)\n",
+              o.translation(), o.rotation(), o.samples(), c.translation(), c.rotation(), c.samples());
   if (log.saturation) std::printf("saturation   %s\n", io::describe(*log.saturation).c_str());
   if (closures) {
     const slam::LoopClosureStats& s = slam.closureStats();

@@ -48,6 +48,7 @@ void OdometryConfig::validate() const {
   requirePositive(prior_disagreement_translation, "prior_disagreement_translation");
   requirePositive(prior_disagreement_rotation, "prior_disagreement_rotation");
   wide_basin.validate();
+  noise_scale.validate();
   local_map.validate();
   refinement.validate();
   timing.validate();
@@ -58,7 +59,9 @@ KeyframeOdometry::KeyframeOdometry(const OdometryConfig& config)
       matcher_(boundedMatcher(config)),
       local_map_(config.local_map),
       wide_basin_(config.wide_basin.matcher),
-      timed_(config.use_timestamps) {}
+      timed_(config.use_timestamps),
+      odometry_noise_(config.noise_scale),
+      constant_velocity_noise_(config.noise_scale) {}
 
 std::optional<Pose2> KeyframeOdometry::constantVelocityPrior(double timestamp) const {
   const std::size_t n = scans_.size();
@@ -80,10 +83,19 @@ std::vector<Pose2> KeyframeOdometry::motionPriors(const ScanFrame& frame) const 
     if (priors.empty()) priors.push_back(last);
     return priors;
   }
-  if (priors.empty()) return {*constant};
-  const Pose2 d = between(priors.front(), *constant);
-  if (d.head<2>().norm() > config_.prior_disagreement_translation || std::abs(d.z()) > config_.prior_disagreement_rotation)
+  const auto disagree = [this](const Pose2& a, const Pose2& b) {
+    const Pose2 d = between(a, b);
+    return d.head<2>().norm() > config_.prior_disagreement_translation ||
+           std::abs(d.z()) > config_.prior_disagreement_rotation;
+  };
+  if (priors.empty()) {
+    // Without odometry, standing still is the other prediction: a robot that stops, or turns on the spot,
+    // between two keyframes (the Radish orebro log has no odometry and keyframes 0.75 rad apart).
     priors.push_back(*constant);
+    if (disagree(last, *constant)) priors.push_back(last);
+    return priors;
+  }
+  if (disagree(priors.front(), *constant)) priors.push_back(*constant);
   return priors;
 }
 
@@ -92,7 +104,7 @@ Eigen::Matrix3d KeyframeOdometry::edgeCovariance(const Eigen::Matrix3d& match) c
   return match + Eigen::Vector3d(t * t, t * t, r * r).asDiagonal().toDenseMatrix();
 }
 
-Eigen::Matrix3d KeyframeOdometry::priorCovariance(const Pose2& motion, bool odometry) const {
+Eigen::Matrix3d KeyframeOdometry::modelCovariance(const Pose2& motion, bool odometry) const {
   const double d = motion.head<2>().norm(), turn = std::abs(motion.z());
   double t, r;
   if (odometry) {
@@ -103,6 +115,28 @@ Eigen::Matrix3d KeyframeOdometry::priorCovariance(const Pose2& motion, bool odom
     r = config_.prior_sigma_per_radian * turn + 0.1 * config_.prior_sigma_per_metre * d;
   }
   return edgeCovariance(Eigen::Vector3d(t * t, t * t, r * r).asDiagonal());
+}
+
+Eigen::Matrix3d KeyframeOdometry::priorCovariance(const Pose2& motion, bool odometry) const {
+  return (odometry ? odometry_noise_ : constant_velocity_noise_).scaled(modelCovariance(motion, odometry));
+}
+
+void KeyframeOdometry::measurePriors(const ScanMatch& m, const std::optional<Pose2>& odometry_motion,
+                                     double timestamp) {
+  // The match's own covariance, without the floors: they are there for PSM's overconfidence, and taking them
+  // out of a precise prior's error would leave nothing of it.
+  const Eigen::Matrix3d& match = m.covariance;
+  const auto error = [&m](const Pose2& motion) {
+    Eigen::Vector3d e = motion - m.pose;
+    e.z() = wrapAngle(e.z());
+    return e;
+  };
+  if (odometry_motion) odometry_noise_.add(error(*odometry_motion), modelCovariance(*odometry_motion, true), match);
+  const std::optional<Pose2> constant = constantVelocityPrior(timestamp);
+  if (!constant) return;
+  const Pose2 last = scanPose(scans_.size() - 1);
+  constant_velocity_noise_.add(error(between(keyframes_.back().pose, *constant)),
+                               modelCovariance(between(last, *constant), false), match);
 }
 
 double KeyframeOdometry::distance(const ScanMatch& m, const Pose2& motion, const Eigen::Matrix3d& covariance) const {
@@ -211,11 +245,14 @@ bool KeyframeOdometry::add(const ScanFrame& frame) {
       wide ? deskewedPoints(frame.scan, Pose2::Zero(), ScanTiming(), config_.refinement.max_range)
            : std::vector<Eigen::Vector2d>();
   const Pose2 last = scanPose(scans_.size() - 1);
+  const std::optional<Pose2> constant = constantVelocityPrior(frame.timestamp);
   for (std::size_t i = 0; i < priors.size(); ++i) {
     const Pose2 prior = between(keyframe.pose, priors[i]);
     const bool from_odometry = i == 0 && frame.odometry && last_odometry_;
+    // The window of a prior without odometry is constant velocity's uncertainty (standing still included).
+    const Pose2 motion = from_odometry || !constant ? between(last, priors[i]) : between(last, *constant);
     const CorrelativeMatch map =
-        wide ? wideBasin(returns, prior, priorCovariance(between(last, priors[i]), from_odometry)) : CorrelativeMatch();
+        wide ? wideBasin(returns, prior, priorCovariance(motion, from_odometry)) : CorrelativeMatch();
     const ScanMatch candidate = matcher_.match(frame.scan, map.converged ? map.pose : prior);
     if (!candidate.converged) continue;
     // The wide basin searched the map around the prior: a match that agrees with it, where the prior lays the
@@ -249,6 +286,7 @@ bool KeyframeOdometry::add(const ScanFrame& frame) {
   } else if (wide) {
     points = returns;
   }
+  if (m.converged) measurePriors(m, odometry_motion, frame.timestamp);
   const bool fused = m.converged && config_.fuse_odometry && odometry_motion && fuse(m, *odometry_motion);
   if (fused) ++fused_;
   const Pose2 relative = m.converged ? m.pose : fallback;

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include <polarscan/slam/local_map.h>
+#include <polarscan/slam/noise_scale.h>
 #include <polarscan/slam/pose2.h>
 #include <polarscan/slam/scan_deskew.h>
 #include <polarscan/slam/scan_frame.h>
@@ -65,6 +66,10 @@ struct OdometryConfig {
     * metre travelled [m/m] and per radian turned [rad/rad]; default 0.1 and 0.1; range > 0. */
   double prior_sigma_per_metre = 0.1;
   double prior_sigma_per_radian = 0.1;
+  /** \brief The odometry's and the constant-velocity prior's noise models are scaled online to their errors
+    * against the converged matches (NoiseScale, one per prior): the fusion, the outlier vote, the wide basin's
+    * window and a failed match's edge use the scaled model. */
+  NoiseScaleConfig noise_scale;
   /** \brief When the odometry prior and the constant-velocity prior differ by more than this, both are
     * matched from and the match with the smaller mean residual is kept (wheel odometry that stalls and then
     * jumps: MIT CSAIL repeats one pose for five scans during a 70 deg turn) [m]; default 0.1; range > 0. */
@@ -167,6 +172,10 @@ class KeyframeOdometry {
   std::size_t fusedMatches() const { return fused_; }
   /** \brief Converged matches outvoted by the odometry and constant velocity so far (match_outlier_gate). */
   std::size_t outvotedMatches() const { return outvoted_; }
+  /** \brief The online scale of the wheel odometry's noise model (OdometryConfig::noise_scale). */
+  const NoiseScale& odometryNoise() const { return odometry_noise_; }
+  /** \brief The same for the constant-velocity prior. */
+  const NoiseScale& constantVelocityNoise() const { return constant_velocity_noise_; }
   /** \brief False once tracking runs in scan order (OdometryConfig::use_timestamps false, or a timestamp that
     * did not follow the previous scan's). */
   bool timestampsUsed() const { return timed_; }
@@ -176,8 +185,14 @@ class KeyframeOdometry {
   /** \brief The motion priors of a scan (world poses): from the odometry and from constant velocity,
     * whichever exist; the constant-velocity one only when it disagrees with the odometry. */
   std::vector<Pose2> motionPriors(const ScanFrame& frame) const;
-  /** \brief The covariance of a motion by the wheel odometry model, or by the constant-velocity one. */
+  /** \brief The covariance of a motion by the wheel odometry model, or by the constant-velocity one, as
+    * configured (with the edge floors). */
+  Eigen::Matrix3d modelCovariance(const Pose2& motion, bool odometry) const;
+  /** \brief modelCovariance() scaled by that prior's NoiseScale. */
   Eigen::Matrix3d priorCovariance(const Pose2& motion, bool odometry) const;
+  /** \brief Records the errors of the odometry and constant-velocity priors against the converged match `m`
+    * of a scan at `timestamp` in their NoiseScales. */
+  void measurePriors(const ScanMatch& m, const std::optional<Pose2>& odometry_motion, double timestamp);
   /** \brief Fuses the match `m` (in place) with the odometry motion since the keyframe; true when fused. */
   bool fuse(ScanMatch& m, const Pose2& odometry_motion) const;
   /** \brief Squared Mahalanobis distance between the match and a predicted motion since the keyframe of
@@ -217,6 +232,8 @@ class KeyframeOdometry {
   bool local_map_stale_ = true;
   std::size_t wide_basin_moves_ = 0;
   bool timed_ = true;
+  NoiseScale odometry_noise_;
+  NoiseScale constant_velocity_noise_;
 };
 
 }  // namespace slam
