@@ -7,7 +7,7 @@ add_executable(polarscan polarscan_main.cpp cli_options.cpp matcher_options.cpp 
 target_include_directories(polarscan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(polarscan PRIVATE ${POLARSCAN_WARNINGS})
 target_link_libraries(polarscan PRIVATE Boost::program_options Eigen3::Eigen)
-foreach(lib common simulation registration filters robust io io_rosbag evaluation evaluation_datasets slam slam_io parameters)
+foreach(lib common simulation registration filters robust io io_rosbag evaluation evaluation_datasets slam slam_io parameters slam_parameters)
   if(TARGET polarscan::${lib})
     target_link_libraries(polarscan PRIVATE polarscan::${lib})
   endif()

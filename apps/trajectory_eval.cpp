@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include <polarscan/io/relations.h>
+#include <polarscan/parameters/slam_options.h>
 #include <polarscan/slam/logged_scans.h>
 #include <polarscan/slam/map_consistency.h>
 #include <polarscan/slam/trajectory.h>
@@ -20,6 +21,20 @@ namespace apps {
 
 namespace {
 constexpr double kRadToDeg = 180.0 / M_PI;
+
+/** The --scan-timing of `polarscan slam` (parameters/slam_options.h), which --consistency deskews with. */
+const parameters::SlamOption& scanTiming() { return parameters::findSlamOption("scan_timing"); }
+
+slam::ScanTiming scanTimingOption(const CommandLine& cl) {
+  const std::string flag = scanTiming().flag();
+  std::vector<parameters::Assignment> given;
+  if (cl.has(flag)) given.push_back({"slam", scanTiming().name, cl.get<std::string>(flag), "--" + flag});
+  try {
+    return parameters::slamSettings(evaluation::MatcherConfig(), given, false).slam.odometry.timing;
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+}
 
 JsonObject statisticsJson(const slam::ErrorStatistics& s) {
   JsonObject json;
@@ -156,28 +171,7 @@ void addTrajectoryEvalOptions(CommandLine& cl) {
       ("consistency", po::value<std::string>(),
        "with --trajectory and --relations: the CARMEN LOG of the scans; also print how consistently the "
        "trajectory and the chained local relations lay the scans on each other (mean point-to-line distance)");
-  addScanTimingOption(cl);
-}
-
-void addScanTimingOption(CommandLine& cl) {
-  cl.options()("scan-timing", po::value<std::string>()->default_value("0,0"),
-               "SWEEP,INTERLACE [ms]: first-to-last beam time of a sweep and the odd beams' delay (SICK LMS200 "
-               "at 0.5 deg: 6.67,13.33), to deskew the returns with the sensor's velocity");
-}
-
-slam::ScanTiming scanTimingOption(const CommandLine& cl) {
-  const std::string text = cl.get<std::string>("scan-timing");
-  const std::vector<std::string> values = splitList(text);
-  slam::ScanTiming timing;
-  try {
-    if (values.size() != 2) throw std::invalid_argument("two values");
-    timing.sweep_duration = std::stod(values[0]) * 1e-3;
-    timing.interlace_delay = std::stod(values[1]) * 1e-3;
-    timing.validate();
-  } catch (const std::exception&) {
-    throw UsageError("--scan-timing '" + text + "': expected SWEEP,INTERLACE in ms, both >= 0");
-  }
-  return timing;
+  cl.options()(scanTiming().flag().c_str(), po::value<std::string>(), scanTiming().describe().c_str());
 }
 
 int runTrajectoryEval(const CommandLine& cl) {

@@ -9,6 +9,7 @@
 
 #include <pcl/console/print.h>
 
+#include <polarscan/parameters/slam_options.h>
 #include <polarscan/slam/logged_scans.h>
 #include <polarscan/slam/map_files.h>
 #include <polarscan/slam/occupancy_grid.h>
@@ -20,7 +21,6 @@
 #include "matcher_options.h"
 #include "progress_bar.h"
 #include "svg_writer.h"
-#include "trajectory_eval.h"
 
 namespace po = boost::program_options;
 
@@ -28,9 +28,7 @@ namespace polarscan {
 namespace apps {
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
-
-void addInputOptions(CommandLine& cl) {
+void addInputOptions(CommandLine& cl, bool closures) {
   cl.positional("LOG", "CARMEN log (FLASER/ROBOTLASER1, plain or .gz); or give --bag or --keyframes", false);
   cl.options()
       ("bag", po::value<std::string>(), "ROS 1 bag instead of LOG (no odometry: constant velocity)")
@@ -38,22 +36,14 @@ void addInputOptions(CommandLine& cl) {
       ("keyframes", po::value<std::string>(),
        "GMapping-corrected Radish log instead of LOG: its keyframes, with the raw odometry as prior")
       ("out", po::value<std::string>(), "output directory (created)")
-      ("matcher", po::value<std::string>()->default_value("psm"),
-       "psm | psm+moved (the robust pipeline: remove what moved, rematch) | psm+linear+moved (restore it, linear interpolation)")
-      ("keyframe-distance", po::value<double>()->default_value(0.3), "new keyframe after this distance [m]")
-      ("keyframe-angle", po::value<double>()->default_value(10.0), "new keyframe after this turn [deg]")
-      ("odometry-noise", po::value<std::string>()->default_value("0.005,0.02,1,0.1"),
-       "wheel odometry noise T,TM,R,RR: sigma_t = T + TM * distance [m], sigma_theta = R [deg] + RR * turn "
-       "(fused with each match within a 3-dof chi^2 gate of 11.34)")
-      ("no-odometry-fusion", po::bool_switch(), "use the log's odometry as motion prior only, never fuse it")
-      ("match-outlier-gate", po::value<double>()->default_value(5.99),
-       "a match whose translation is farther than this from the odometry's and from constant velocity's is "
-       "outvoted and the odometry stands [chi^2, 2 dof]; inf: never")
-      ("refine-keyframes", po::value<std::size_t>()->default_value(5),
-       "refine every match against a local map of this many keyframes (point-to-line; 0: PSM alone)")
-      ("map-resolution", po::value<double>()->default_value(0.05), "occupancy grid cell [m]")
       ("quiet", po::bool_switch(), "no summary on stdout");
-  addScanTimingOption(cl);
+  // The options of parameters/slam_options.h, which the Python keywords share.
+  for (const parameters::SlamOption* o : parameters::slamOptions(closures)) {
+    if (o->is_switch)
+      cl.options()(o->flag().c_str(), po::bool_switch(), o->describe().c_str());
+    else
+      cl.options()(o->flag().c_str(), po::value<std::string>(), o->describe().c_str());
+  }
   addMatcherOptions(cl);
 }
 
@@ -73,51 +63,22 @@ slam::ScanLog readInput(const CommandLine& cl) {
   return slam::readCarmenScans(cl.get<std::string>("LOG"));
 }
 
-slam::ScanMatcherConfig matcherConfig(const CommandLine& cl) {
-  evaluation::MatcherConfig m;
-  applyMatcherOptions(cl, m);
-  slam::ScanMatcherConfig config;
-  config.psm = m.psm;
-  config.sensor = m.psm_sensor;
-  const std::string matcher = cl.get<std::string>("matcher");
-  requireChoice(matcher, {"psm", "psm+moved", "psm+linear+moved"}, "--matcher");
-  config.robust = matcher != "psm";
-  if (matcher == "psm+linear+moved") config.robust_config.handling = MovedTargetHandling::kRestore;
-  return config;
-}
-
-slam::SlamConfig slamConfig(const CommandLine& cl, bool closures) {
-  slam::SlamConfig config;
-  config.loop_closures = closures;
-  config.odometry.matcher = matcherConfig(cl);
-  config.loop_closure.matcher = config.odometry.matcher;
-  config.odometry.keyframe_distance = cl.get<double>("keyframe-distance");
-  config.odometry.keyframe_angle = cl.get<double>("keyframe-angle") * kDegToRad;
-  const std::vector<std::string> noise = splitList(cl.get<std::string>("odometry-noise"));
-  try {
-    if (noise.size() != 4) throw std::invalid_argument("four values");
-    config.odometry.odometry_sigma_translation = std::stod(noise[0]);
-    config.odometry.odometry_sigma_per_metre = std::stod(noise[1]);
-    config.odometry.odometry_sigma_rotation = std::stod(noise[2]) * kDegToRad;
-    config.odometry.odometry_sigma_per_radian = std::stod(noise[3]);
-  } catch (const std::exception&) {
-    throw UsageError("--odometry-noise '" + cl.get<std::string>("odometry-noise") + "': expected T,TM,R,RR");
-  }
-  config.odometry.fuse_odometry = !cl.get<bool>("no-odometry-fusion");
-  config.odometry.match_outlier_gate = cl.get<double>("match-outlier-gate");
-  config.odometry.refinement_keyframes = cl.get<std::size_t>("refine-keyframes");
-  config.odometry.timing = scanTimingOption(cl);
-  if (closures) {
-    config.loop_closure.search_radius = cl.get<double>("search-radius");
-    config.loop_closure.max_search_radius = std::max(config.loop_closure.max_search_radius, config.loop_closure.search_radius);
-    config.loop_closure.max_candidates = cl.get<std::size_t>("max-candidates");
+/** \brief The settings of the flags given: the matcher's (--config, the parameter table's flags) and the options'.
+  * \throws UsageError naming the flag, or the parameter out of range. */
+parameters::SlamSettings slamSettings(const CommandLine& cl, bool closures) {
+  evaluation::MatcherConfig matcher;
+  applyMatcherOptions(cl, matcher);
+  std::vector<parameters::Assignment> given;
+  for (const parameters::SlamOption* o : parameters::slamOptions(closures)) {
+    const std::string flag = o->flag();
+    if (o->is_switch ? cl.get<bool>(flag) : cl.has(flag))
+      given.push_back({"slam", o->name, o->is_switch ? "true" : cl.get<std::string>(flag), "--" + flag});
   }
   try {
-    config.validate();
+    return parameters::slamSettings(matcher, given, closures);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
-  return config;
 }
 
 std::string outputDirectory(const CommandLine& cl) {
@@ -137,17 +98,8 @@ slam::Trajectory timed(const slam::ScanLog& log, const std::vector<slam::Pose2>&
 }
 
 /** \brief map.pgm + map.yaml, map.png, map.svg (occupied cells, trajectory, accepted closures). */
-void writeMaps(const std::string& dir, const CommandLine& cl, const slam::Slam& slam) {
-  slam::OccupancyGridConfig grid_config;
-  grid_config.resolution = cl.get<double>("map-resolution");
-  std::vector<PolarScan> scans;
-  std::vector<slam::Pose2> poses;
-  for (const slam::Keyframe& k : slam.keyframes()) {
-    scans.push_back(k.scan);
-    poses.push_back(k.pose);
-  }
-  slam::OccupancyGrid grid(grid_config);
-  grid.build(scans, poses);
+void writeMaps(const std::string& dir, const slam::OccupancyGridConfig& grid_config, const slam::Slam& slam) {
+  const slam::OccupancyGrid grid = slam::keyframeMap(slam, grid_config);
   slam::writeMapPgm(dir + "/map.pgm", grid);
   slam::writeMapYaml(dir + "/map.yaml", "map.pgm", grid);
   slam::writeMapPng(dir + "/map.png", grid);
@@ -165,8 +117,10 @@ void writeMaps(const std::string& dir, const CommandLine& cl, const slam::Slam& 
   svg.grid(5.0);
   for (const auto& p : occupied) svg.dot(p, 0.8, "#333");
   svg.polyline(path, "#1f77b4", 1.5);
+  const std::vector<slam::Keyframe>& keyframes = slam.keyframes();
   for (const slam::LoopClosure& c : slam.closures())
-    svg.line(poses[c.constraint.from].head<2>(), poses[c.constraint.to].head<2>(), kHighlightColour, 0.8);
+    svg.line(keyframes[c.constraint.from].pose.head<2>(), keyframes[c.constraint.to].pose.head<2>(), kHighlightColour,
+             0.8);
   svg.caption(10, 16, "occupied cells (grey), trajectory (blue), accepted loop closures (red); grid 5 m");
   svg.save(dir + "/map.svg");
 }
@@ -207,19 +161,15 @@ int run(const std::vector<std::string>& args, bool closures) {
                             "odometry (else constant velocity). Writes DIR/trajectory.tsv (t x y theta per scan; the\n"
                             "first scan at the log's first pose, or at the origin) and DIR/trajectory.tum; with the\n"
                             "log's odometry also DIR/log_odometry.tsv. Exit status: 0 done, 2 bad input or usage.");
-  addInputOptions(cl);
-  if (closures)
-    cl.options()
-        ("search-radius", po::value<double>()->default_value(2.0), "loop candidates within this distance (+3 sigma) [m]")
-        ("max-candidates", po::value<std::size_t>()->default_value(5), "loop candidates verified per keyframe");
+  addInputOptions(cl, closures);
   if (!cl.parse(args)) return kExitOk;
-  const slam::SlamConfig config = slamConfig(cl, closures);
+  const parameters::SlamSettings settings = slamSettings(cl, closures);
   const std::string dir = outputDirectory(cl);
   const slam::ScanLog log = readInput(cl);
 
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   const auto start = std::chrono::steady_clock::now();
-  slam::Slam slam(config);
+  slam::Slam slam(settings.slam);
   slam.setOrigin(log.origin);
   ProgressBar bar("scans");
   for (std::size_t i = 0; i < log.scans.size(); ++i) {
@@ -238,7 +188,7 @@ int run(const std::vector<std::string>& args, bool closures) {
     if (std::all_of(odometry.begin(), odometry.end(), [](const slam::Pose2& p) { return p.allFinite(); }))
       slam::writeTrajectoryTsv(dir + "/log_odometry.tsv", timed(log, odometry));
   }
-  if (closures) writeMaps(dir, cl, slam);
+  if (closures) writeMaps(dir, settings.map, slam);
   if (!cl.get<bool>("quiet")) printSummary(log, slam, seconds, dir, closures);
   return kExitOk;
 }

@@ -25,7 +25,8 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/** Reads a finite number or +-infinity (".inf", "inf", YAML's ".Inf"); the whole text must be used. */
+}  // namespace
+
 double parseReal(const std::string& text) {
   for (const char* inf : {".inf", ".Inf", ".INF", "+.inf", "inf", "+inf", "infinity"})
     if (text == inf) return kInf;
@@ -53,6 +54,15 @@ bool parseBool(const std::string& text) {
     if (text == no) return false;
   throw ParameterError("'" + text + "' is not a boolean (true|false)");
 }
+
+std::string flagName(const std::string& name) {
+  std::string flag = name;
+  for (char& c : flag)
+    if (c == '_') c = '-';
+  return flag;
+}
+
+namespace {
 
 Parameter base(std::string section, std::string name, std::string unit, std::string range, std::string help,
                std::string alias = "") {
@@ -371,12 +381,7 @@ std::string rangeNote(const Parameter& p) {
 
 }  // namespace
 
-std::string Parameter::flag() const {
-  std::string f = name;
-  for (char& c : f)
-    if (c == '_') c = '-';
-  return f;
-}
+std::string Parameter::flag() const { return flagName(name); }
 
 std::string Parameter::defaultText() const { return format ? format(MatcherConfig()) : std::string(); }
 

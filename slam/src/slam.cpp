@@ -63,5 +63,17 @@ void Slam::finish() {
   if (pending_ > 0) optimize();
 }
 
+OccupancyGrid keyframeMap(const Slam& slam, const OccupancyGridConfig& config) {
+  std::vector<PolarScan> scans;
+  std::vector<Pose2> poses;
+  for (const Keyframe& k : slam.keyframes()) {
+    scans.push_back(k.scan);
+    poses.push_back(k.pose);
+  }
+  OccupancyGrid grid(config);
+  grid.build(scans, poses);
+  return grid;
+}
+
 }  // namespace slam
 }  // namespace polarscan

@@ -11,23 +11,14 @@
 #include <polarscan/parameters/parameter_table.h>
 #include <polarscan/parameters/yaml_config.h>
 
+#include "error_of.h"
+
 namespace polarscan {
 namespace parameters {
 namespace {
 
 namespace fs = std::filesystem;
 using evaluation::MatcherConfig;
-
-/** The message of the ParameterError `f` throws, or "" when it throws none. */
-template <typename F>
-std::string errorOf(F f) {
-  try {
-    f();
-  } catch (const ParameterError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 std::string writeFile(const std::string& name, const std::string& text) {
   const fs::path path = fs::temp_directory_path() / ("polarscan_test_parameters_" + name);

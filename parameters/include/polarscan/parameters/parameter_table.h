@@ -88,5 +88,18 @@ evaluation::MatcherConfig resolveSensorPreset(const evaluation::MatcherConfig& c
 /** \brief Shortest text that reads back to exactly `value` ("0.1", "1e-08", ".inf"). */
 std::string formatDouble(double value);
 
+/** \brief Reads a finite number or +-infinity (".inf", "inf", YAML's ".Inf"); the whole text must be used.
+  * \throws ParameterError (without origin) otherwise. */
+double parseReal(const std::string& text);
+
+/** \brief Reads an integer; the whole text must be used. \throws ParameterError (without origin) otherwise. */
+long long parseInteger(const std::string& text);
+
+/** \brief Reads true|false (also True, 1, yes, on and their opposites). \throws ParameterError otherwise. */
+bool parseBool(const std::string& text);
+
+/** \brief The CLI flag of a parameter or option name: '-' for '_' ("max_range" -> "max-range"). */
+std::string flagName(const std::string& name);
+
 }  // namespace parameters
 }  // namespace polarscan

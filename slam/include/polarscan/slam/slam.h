@@ -5,6 +5,7 @@
 
 #include <polarscan/slam/keyframe_odometry.h>
 #include <polarscan/slam/loop_closure.h>
+#include <polarscan/slam/occupancy_grid.h>
 #include <polarscan/slam/pose_graph.h>
 
 namespace polarscan {
@@ -83,6 +84,10 @@ class Slam {
   std::size_t pending_ = 0;
   std::size_t optimizations_ = 0;
 };
+
+/** \brief The occupancy grid of the keyframes' scans at their current poses: the map of `polarscan slam`.
+  * \throws std::invalid_argument as OccupancyGrid for a config out of range or an extent too large. */
+OccupancyGrid keyframeMap(const Slam& slam, const OccupancyGridConfig& config = OccupancyGridConfig());
 
 }  // namespace slam
 }  // namespace polarscan
