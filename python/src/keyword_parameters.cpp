@@ -12,31 +12,51 @@ namespace python {
 
 namespace {
 
-/** The text of a keyword value: bools as true/false, floats in their shortest round-trip form. */
+/** The text of a keyword value: bools as true/false, floats in their shortest round-trip form, sequences of
+  * numbers as a comma list. */
 std::string valueText(const py::handle& value) {
   if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
   if (py::isinstance<py::float_>(value)) return parameters::formatDouble(value.cast<double>());
   if (py::isinstance<py::int_>(value) || py::isinstance<py::str>(value)) return py::str(value);
-  throw py::type_error("expected a number, bool or string, got " + std::string(py::str(value.get_type())));
+  if (py::isinstance<py::sequence>(value)) {
+    std::string text;
+    for (const py::handle item : value.cast<py::sequence>()) {
+      if (!py::isinstance<py::float_>(item) && !py::isinstance<py::int_>(item))
+        throw py::type_error("expected numbers in the sequence, got " + std::string(py::str(item.get_type())));
+      text += (text.empty() ? "" : ",") + valueText(item);
+    }
+    return text;
+  }
+  throw py::type_error("expected a number, bool, string or sequence of numbers, got " +
+                       std::string(py::str(value.get_type())));
 }
 
 }  // namespace
 
-evaluation::MatcherConfig configFromKeywords(const py::kwargs& keywords, const std::vector<std::string>& sections) {
+std::vector<Keyword> tableKeywords(const std::vector<std::string>& sections) {
+  std::vector<Keyword> out;
+  for (const auto& s : sections)
+    for (const parameters::Parameter* p : parameters::sectionParameters(s)) out.push_back({s, p->name});
+  return out;
+}
+
+std::vector<parameters::Assignment> keywordAssignments(const py::kwargs& keywords, const std::vector<Keyword>& known) {
   std::vector<parameters::Assignment> assignments;
   for (const auto& item : keywords) {
     const std::string name = py::str(item.first);
-    std::string section;
-    std::string known;
-    for (const auto& s : sections) {
-      for (const parameters::Parameter* p : parameters::sectionParameters(s)) {
-        if (p->name == name) section = s;
-        known += (known.empty() ? "" : ", ") + p->name;
-      }
+    const auto k = std::find_if(known.begin(), known.end(), [&](const Keyword& kw) { return kw.second == name; });
+    if (k == known.end()) {
+      std::string names;
+      for (const Keyword& kw : known) names += (names.empty() ? "" : ", ") + kw.second;
+      throw py::value_error("unknown keyword '" + name + "' (known: " + names + ")");
     }
-    if (section.empty()) throw py::value_error("unknown keyword '" + name + "' (known: " + known + ")");
-    assignments.push_back({section, name, valueText(item.second), "keyword " + name});
+    assignments.push_back({k->first, name, valueText(item.second), "keyword " + name});
   }
+  return assignments;
+}
+
+evaluation::MatcherConfig configFromKeywords(const py::kwargs& keywords, const std::vector<std::string>& sections) {
+  const std::vector<parameters::Assignment> assignments = keywordAssignments(keywords, tableKeywords(sections));
   evaluation::MatcherConfig config;
   try {
     parameters::applyAssignments(assignments, config);

@@ -62,16 +62,10 @@ evaluation::Method parseMethodOrRaise(const std::string& text) {
   }
 }
 
-Eigen::Vector3d guessOf(const py::object& guess) {
-  const auto values = guess.cast<std::vector<double>>();
-  if (values.size() != 3) throw py::value_error("guess: expected (x, y, theta) [m, m, rad]");
-  return {values[0], values[1], values[2]};
-}
-
 template <typename Class>
 void defineMatch(Class& cls) {
   cls.def("match", [](Matcher& m, const Scan& ref, const Scan& cur, const py::object& guess) {
-    return m.match(ref, cur, guessOf(guess));
+    return m.match(ref, cur, poseArgument(guess, "guess"));
   }, py::arg("ref"), py::arg("cur"), py::arg("guess") = py::make_tuple(0.0, 0.0, 0.0),
           "Matches `cur` against `ref` from `guess` = (x [m], y [m], theta [rad]), the expected pose of cur's\n"
           "sensor in ref's frame. Returns a MatchResult; a failed match has converged False and a reason.")

@@ -15,7 +15,17 @@ Scan scanFromLaserScan(const io::LaserScan& laser) {
   Scan scan;
   io::toPointCloud(laser, *scan.cloud);
   scan.geometry = laser.geometry();
+  scan.measured = std::make_shared<const PolarScan>(io::toPolarScan(laser));
   return scan;
+}
+
+PolarScan polarScanOf(const Scan& scan) { return scan.measured ? *scan.measured : toPolarScan(*scan.cloud, scan.geometry); }
+
+Eigen::Vector3d poseArgument(const py::object& pose, const char* name) {
+  if (!py::isinstance<py::sequence>(pose) || py::isinstance<py::str>(pose) || py::len(pose) != 3)
+    throw py::value_error(std::string(name) + ": expected (x, y, theta) [m, m, rad]");
+  const py::sequence values = pose;
+  return {values[0].cast<double>(), values[1].cast<double>(), values[2].cast<double>()};
 }
 
 namespace {

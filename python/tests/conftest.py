@@ -11,6 +11,18 @@ DATA_DIR = SOURCE_DIR / "data"
 MIT_PAIRS = DATA_DIR / "mit-csail" / "pairs"
 
 
+def shared_file(relative):
+    """A file of ../shared/data (POLARSCAN_SHARED_DATA_DIR); skips the test where it is absent, or fails it with
+    POLARSCAN_REQUIRE_SHARED_DATA=1."""
+    shared = pathlib.Path(os.environ.get("POLARSCAN_SHARED_DATA_DIR", SOURCE_DIR.parent / "shared" / "data"))
+    path = shared / relative
+    if not path.is_file():
+        if os.environ.get("POLARSCAN_REQUIRE_SHARED_DATA") == "1":
+            pytest.fail(f"shared data absent: {path}")
+        pytest.skip(f"shared data absent: {path}")
+    return path
+
+
 def mit_pair_ids():
     rows = (MIT_PAIRS / "truth.tsv").read_text().splitlines()[1:]
     return [row.split("\t")[0] for row in rows]

@@ -1,13 +1,11 @@
 """restore(), the CARMEN/bag readers, simulate(), the loaders, evaluate() and summarize()."""
 import math
-import os
-import pathlib
 
 import numpy as np
 import pytest
 
 import polarscan
-from conftest import DATA_DIR, MIT_PAIRS, SOURCE_DIR
+from conftest import DATA_DIR, MIT_PAIRS, shared_file
 
 
 def occluded_wall(beams=181, person=(60, 66)):
@@ -58,12 +56,7 @@ def test_read_carmen_errors_name_the_file(tmp_path):
 def test_read_bag_iterates_over_the_laser_scans():
     if not hasattr(polarscan, "read_bag"):
         pytest.skip("this build has no ROS bag support")
-    shared = pathlib.Path(os.environ.get("POLARSCAN_SHARED_DATA_DIR", SOURCE_DIR.parent / "shared" / "data"))
-    bag = shared / "leg_tracker_people" / "demo_stationary_simple_environment.bag"
-    if not bag.is_file():
-        if os.environ.get("POLARSCAN_REQUIRE_SHARED_DATA") == "1":
-            pytest.fail(f"shared data absent: {bag}")
-        pytest.skip(f"shared data absent: {bag}")
+    bag = shared_file("leg_tracker_people/demo_stationary_simple_environment.bag")
     reader = polarscan.read_bag(str(bag), "/scan")
     scans = list(reader)
     assert len(scans) == len(reader) > 0
