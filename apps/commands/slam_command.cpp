@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 
 #include <pcl/console/print.h>
 
@@ -97,32 +98,46 @@ slam::Trajectory timed(const slam::ScanLog& log, const std::vector<slam::Pose2>&
   return t;
 }
 
-/** \brief map.pgm + map.yaml, map.png, map.svg (occupied cells, trajectory, accepted closures). */
-void writeMaps(const std::string& dir, const slam::OccupancyGridConfig& grid_config, const slam::Slam& slam) {
-  const slam::OccupancyGrid grid = slam::keyframeMap(slam, grid_config);
-  slam::writeMapPgm(dir + "/map.pgm", grid);
-  slam::writeMapYaml(dir + "/map.yaml", "map.pgm", grid);
-  slam::writeMapPng(dir + "/map.png", grid);
+/** \brief NAME.pgm + NAME.yaml, NAME.png, NAME.svg of `grid`: occupied cells, the trajectory `path` and the
+  * closures (pairs of positions). */
+void writeMaps(const std::string& dir, const std::string& name, const slam::OccupancyGrid& grid,
+               const std::vector<slam::Pose2>& path,
+               const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& closures) {
+  slam::writeMapPgm(dir + "/" + name + ".pgm", grid);
+  slam::writeMapYaml(dir + "/" + name + ".yaml", name + ".pgm", grid);
+  slam::writeMapPng(dir + "/" + name + ".png", grid);
 
-  std::vector<Eigen::Vector2d> occupied, path;
+  std::vector<Eigen::Vector2d> occupied, positions;
   const int stride = std::max(1, static_cast<int>(std::lround(0.1 / grid.resolution())));
   for (int y = 0; y < grid.height(); y += stride)
     for (int x = 0; x < grid.width(); x += stride)
       if (grid.observed(x, y) && grid.probability(x, y) > 0.65)
         occupied.push_back(grid.origin() + grid.resolution() * Eigen::Vector2d(x + 0.5, y + 0.5));
-  for (const slam::Pose2& p : slam.trajectory()) path.push_back(p.head<2>());
+  for (const slam::Pose2& p : path) positions.push_back(p.head<2>());
   std::vector<Eigen::Vector2d> all = occupied;
-  all.insert(all.end(), path.begin(), path.end());
+  all.insert(all.end(), positions.begin(), positions.end());
   SvgCanvas svg = SvgCanvas::fitting(all, 1.0, 20.0);
   svg.grid(5.0);
   for (const auto& p : occupied) svg.dot(p, 0.8, "#333");
-  svg.polyline(path, "#1f77b4", 1.5);
-  const std::vector<slam::Keyframe>& keyframes = slam.keyframes();
-  for (const slam::LoopClosure& c : slam.closures())
-    svg.line(keyframes[c.constraint.from].pose.head<2>(), keyframes[c.constraint.to].pose.head<2>(), kHighlightColour,
-             0.8);
+  svg.polyline(positions, "#1f77b4", 1.5);
+  for (const auto& c : closures) svg.line(c.first, c.second, kHighlightColour, 0.8);
   svg.caption(10, 16, "occupied cells (grey), trajectory (blue), accepted loop closures (red); grid 5 m");
-  svg.save(dir + "/map.svg");
+  svg.save(dir + "/" + name + ".svg");
+}
+
+/** \brief The SLAM map (map.*) from the optimised keyframes; with --reference-map also reference_map.* from
+  * the log's reference poses of every scan (GMapping's corrected poses of a keyframe log), same writer. */
+void writeMaps(const std::string& dir, const parameters::SlamSettings& settings, const slam::Slam& slam,
+               const slam::ScanLog& log) {
+  const std::vector<slam::Keyframe>& keyframes = slam.keyframes();
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> closures;
+  for (const slam::LoopClosure& c : slam.closures())
+    closures.emplace_back(keyframes[c.constraint.from].pose.head<2>(), keyframes[c.constraint.to].pose.head<2>());
+  writeMaps(dir, "map", slam::keyframeMap(slam, settings.map), slam.trajectory(), closures);
+  if (!settings.reference_map) return;
+  std::vector<slam::Pose2> poses;
+  for (const slam::LoggedScan& s : log.scans) poses.push_back(*s.reference);  // run() checked that every scan has one
+  writeMaps(dir, "reference_map", slam::referenceMap(log, settings.map), poses, {});
 }
 
 void printSummary(const slam::ScanLog& log, const slam::Slam& slam, double total_seconds, const std::string& dir,
@@ -130,15 +145,19 @@ void printSummary(const slam::ScanLog& log, const slam::Slam& slam, double total
   const slam::SlamTiming& t = slam.timing();
   std::printf("input        %s\nscans        %zu\nkeyframes    %zu\nfailed       %zu matches (the prior stands)\n"
               "outvoted     %zu matches by the odometry and constant velocity (the odometry stands)\n"
-              "fused        %zu matches with the log's odometry\nrefined      %zu matches against the local map\n",
+              "fused        %zu matches with the log's odometry\nrefined      %zu matches against the local map\n"
+              "wide basin   %zu scans started from the correlative search\n",
               log.source.c_str(), log.scans.size(), slam.keyframes().size(), slam.odometry().failedMatches(),
-              slam.odometry().outvotedMatches(), slam.odometry().fusedMatches(), slam.odometry().refinedMatches());
+              slam.odometry().outvotedMatches(), slam.odometry().fusedMatches(), slam.odometry().refinedMatches(),
+              slam.odometry().wideBasinMoves());
+  if (log.saturation) std::printf("saturation   %s\n", io::describe(*log.saturation).c_str());
   if (closures) {
     const slam::LoopClosureStats& s = slam.closureStats();
-    std::printf("closures     %zu accepted of %zu candidates (rejected: %zu not converged, %zu residual, %zu overlap, "
-                "%zu covariance, %zu inconsistent; %zu matches; %zu refined)\n",
-                s.accepted, s.candidates, s.not_converged, s.residual, s.overlap, s.covariance, s.inconsistent,
-                s.matches, s.refined);
+    std::printf("closures     %zu accepted of %zu candidates, %zu searched by branch and bound (rejected: %zu score, "
+                "%zu not converged, %zu residual, %zu overlap, %zu covariance, %zu inconsistent; %zu matches; "
+                "%zu refined)\n",
+                s.accepted, s.candidates, s.searches, s.score, s.not_converged, s.residual, s.overlap, s.covariance,
+                s.inconsistent, s.matches, s.refined);
     std::printf("optimised    %zu times\n", slam.optimizations());
   }
   std::printf("time         %.3f s total: matching %.3f s (%.0f scans/s), loop search %.3f s, optimisation %.3f s\n",
@@ -154,18 +173,37 @@ int run(const std::vector<std::string>& args, bool closures) {
                  "(LOG | --bag BAG --topic T | --keyframes LOG) --out DIR [--matcher M] [--keyframe-distance M] "
                  "[--keyframe-angle DEG]" + std::string(closures ? " [--search-radius M] [--max-candidates N]" : ""),
                  closures ? "Keyframe odometry plus loop closures in a Ceres pose graph (docs/slam.md). Writes\n"
-                            "DIR/trajectory.tsv (t x y theta per scan), DIR/trajectory.tum, the occupancy grid\n"
-                            "DIR/map.pgm + DIR/map.yaml (ROS map_server), DIR/map.png and DIR/map.svg (with the\n"
-                            "trajectory and the accepted closures). Exit status: 0 done, 2 bad input or usage."
+                            "DIR/trajectory.tsv (t x y theta scan: time, pose and scan index per scan),\n"
+                            "DIR/trajectory.tum, the occupancy grid DIR/map.pgm + DIR/map.yaml (ROS map_server),\n"
+                            "DIR/map.png and DIR/map.svg (with the trajectory and the accepted closures). Where the\n"
+                            "log's timestamps repeat or go back, scan order stands in for time (said on stderr).\n"
+                            "Exit status: 0 done, 2 bad input or usage."
                           : "Keyframe odometry: every scan matched against the current keyframe from the log's\n"
-                            "odometry (else constant velocity). Writes DIR/trajectory.tsv (t x y theta per scan; the\n"
-                            "first scan at the log's first pose, or at the origin) and DIR/trajectory.tum; with the\n"
-                            "log's odometry also DIR/log_odometry.tsv. Exit status: 0 done, 2 bad input or usage.");
+                            "odometry (else constant velocity). Writes DIR/trajectory.tsv (t x y theta scan: time,\n"
+                            "pose and scan index per scan; the first scan at the log's first pose, or at the origin)\n"
+                            "and DIR/trajectory.tum; with the log's odometry also DIR/log_odometry.tsv. Where the\n"
+                            "log's timestamps repeat or go back, scan order stands in for time (said on stderr).\n"
+                            "Exit status: 0 done, 2 bad input or usage.");
   addInputOptions(cl, closures);
   if (!cl.parse(args)) return kExitOk;
-  const parameters::SlamSettings settings = slamSettings(cl, closures);
+  parameters::SlamSettings settings = slamSettings(cl, closures);
   const std::string dir = outputDirectory(cl);
   const slam::ScanLog log = readInput(cl);
+  if (closures && settings.reference_map) {
+    try {
+      slam::requireReferencePoses(log);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--reference-map: ") + e.what());
+    }
+  }
+  const slam::TimestampCheck clock = slam::checkTimestamps(log);
+  if (!clock.usable()) {
+    settings.slam.odometry.use_timestamps = false;
+    std::fprintf(stderr,
+                 "polarscan %s: %s: %s; scan order is used instead (constant velocity per scan, no deskewing; "
+                 "trajectory.tsv keys each pose by its scan index, trajectory.tum is timed by it)\n",
+                 name, log.source.c_str(), clock.describe().c_str());
+  }
 
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   const auto start = std::chrono::steady_clock::now();
@@ -188,7 +226,7 @@ int run(const std::vector<std::string>& args, bool closures) {
     if (std::all_of(odometry.begin(), odometry.end(), [](const slam::Pose2& p) { return p.allFinite(); }))
       slam::writeTrajectoryTsv(dir + "/log_odometry.tsv", timed(log, odometry));
   }
-  if (closures) writeMaps(dir, settings.map, slam);
+  if (closures) writeMaps(dir, settings, slam, log);
   if (!cl.get<bool>("quiet")) printSummary(log, slam, seconds, dir, closures);
   return kExitOk;
 }

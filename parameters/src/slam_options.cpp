@@ -30,7 +30,8 @@ std::size_t parseCount(const std::string& text) {
   return static_cast<std::size_t>(value);
 }
 
-/** The options in --help order: the front end's, the map's, then the loop closure search's (`slam` only). */
+/** The options in --help order: the front end's (the wide basin's among them), the map's, then the loop closure
+  * search's (`slam` only). */
 std::vector<SlamOption> buildOptions() {
   using Settings = SlamSettings;
   using Text = const std::string&;
@@ -73,6 +74,19 @@ std::vector<SlamOption> buildOptions() {
       {"refine_keyframes", "a count >= 0 [keyframes]",
        "refine every match against a local map of this many keyframes (point-to-line; 0: PSM alone)", "5",
        [](Settings& s, Text v) { s.slam.odometry.refinement_keyframes = parseCount(v); }},
+      {"no_wide_basin", "true or false",
+       "start PSM from the motion prior, without the correlative search against the last keyframes", "false",
+       [](Settings& s, Text v) { s.slam.odometry.wide_basin.enabled = !parseBool(v); }, !kClosures, kSwitch},
+      {"wide_basin_vote", "a number [fraction]",
+       "a match that agrees with the wide basin's pose is not outvoted by the odometry and constant velocity "
+       "where it scores this much more on the map than the motion prior [fraction]; inf: never",
+       formatDouble(slam::WideBasinConfig().vote_margin),
+       [](Settings& s, Text v) { s.slam.odometry.wide_basin.vote_margin = parseReal(v); }},
+      {"wide_basin_penalty", "a number [1/m^2]",
+       "the wide basin's score loses this per squared metre from the motion prior, so that along a corridor "
+       "the prior's pose wins [1/m^2]",
+       formatDouble(slam::WideBasinConfig::defaultMatcher().translation_penalty),
+       [](Settings& s, Text v) { s.slam.odometry.wide_basin.matcher.translation_penalty = parseReal(v); }},
       {"scan_timing", "SWEEP,INTERLACE (two numbers >= 0) [ms]",
        "SWEEP,INTERLACE [ms]: first-to-last beam time of a sweep and the odd beams' delay (SICK LMS200 at 0.5 deg: "
        "6.67,13.33), to deskew the returns with the sensor's velocity",
@@ -86,6 +100,10 @@ std::vector<SlamOption> buildOptions() {
        }},
       {"map_resolution", "a number [m]", "occupancy grid cell [m]", "0.05",
        [](Settings& s, Text v) { s.map.resolution = parseReal(v); }},
+      {"reference_map", "true or false",
+       "slam: also draw reference_map.{pgm,yaml,png,svg} from the log's reference poses (a keyframe log's "
+       "GMapping-corrected poses), with the same grid writer",
+       "false", [](Settings& s, Text v) { s.reference_map = parseBool(v); }, !kClosures, kSwitch},
       {"search_radius", "a number [m]", "loop candidates within this distance (+3 sigma) [m]", "2",
        [](Settings& s, Text v) {
          slam::LoopClosureConfig& c = s.slam.loop_closure;
@@ -93,6 +111,11 @@ std::vector<SlamOption> buildOptions() {
          c.max_search_radius = std::max(c.max_search_radius, c.search_radius);
        },
        kClosures},
+      {"closure_search_sigma", "a number [m]",
+       "above this uncertainty of a loop candidate [m], search it by branch and bound over its submap "
+       "(a window of at least +-7 m / +-30 deg) before PSM verifies; inf: PSM from the graph's guess only",
+       formatDouble(slam::LoopClosureConfig().guess_search_sigma),
+       [](Settings& s, Text v) { s.slam.loop_closure.guess_search_sigma = parseReal(v); }, kClosures},
       {"max_candidates", "a count >= 0", "loop candidates verified per keyframe", "5",
        [](Settings& s, Text v) { s.slam.loop_closure.max_candidates = parseCount(v); }, kClosures},
   };

@@ -2,6 +2,7 @@
 // the commands' flags through the one mapping both use (parameters/slam_options.h and the parameter table).
 #include "slam.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -50,6 +51,15 @@ std::string slamParameterDocs(bool closures) {
   return doc + "\n" + parameterDocs(kMatcherSections);
 }
 
+/** "search_radius, closure_search_sigma, max_candidates": the options of `slam` that `odometry` lacks. */
+std::string closureOnlyOptions() {
+  const std::vector<const parameters::SlamOption*> odometry = parameters::slamOptions(false);
+  std::string names;
+  for (const parameters::SlamOption* o : parameters::slamOptions(true))
+    if (std::find(odometry.begin(), odometry.end(), o) == odometry.end()) names += (names.empty() ? "" : ", ") + o->name;
+  return names;
+}
+
 /** (N, 4) float64 rows t [s], x [m], y [m], theta [rad]. */
 py::array_t<double> timedPoses(const std::vector<double>& times, const std::vector<slam::Pose2>& poses) {
   py::array_t<double> out({static_cast<py::ssize_t>(poses.size()), py::ssize_t(4)});
@@ -91,11 +101,13 @@ class SlamRun {
     slam_.add(frame);
   }
 
-  /** All scans of a log from the log's first pose, then finish(): what `polarscan slam LOG` runs. */
+  /** All scans of a log from the log's first pose, then finish(): what `polarscan slam LOG` runs (the settings
+    * fitted to the log: see runLog()). With reference_map, also the map of the log's reference poses. */
   void run(const slam::ScanLog& log) {
     slam_.setOrigin(log.origin);
     for (const slam::LoggedScan& s : log.scans) slam_.add(s.frame);
     slam_.finish();
+    if (settings_.reference_map) reference_map_ = slam::referenceMap(log, settings_.map);
   }
 
   void finish() {
@@ -124,6 +136,14 @@ class SlamRun {
     return slam::keyframeMap(slam_, settings_.map);
   }
 
+  /** The reference_map=True grid of slam_log() or odometry(). */
+  const slam::OccupancyGrid& referenceMap() const {
+    if (!reference_map_)
+      throw py::value_error("reference_map(): give reference_map=True to slam_log() or odometry() on a keyframe log "
+                            "(keyframes=True: its GMapping-corrected poses)");
+    return *reference_map_;
+  }
+
   py::dict stats() const {
     const slam::KeyframeOdometry& o = slam_.odometry();
     const slam::LoopClosureStats& c = slam_.closureStats();
@@ -135,8 +155,10 @@ class SlamRun {
     d["outvoted"] = o.outvotedMatches();
     d["fused"] = o.fusedMatches();
     d["refined"] = o.refinedMatches();
+    d["wide_basin"] = o.wideBasinMoves();
     d["closure_candidates"] = c.candidates;
     d["closures_accepted"] = c.accepted;
+    d["closure_searches"] = c.searches;
     d["optimizations"] = slam_.optimizations();
     d["matching_s"] = t.matching;
     d["loop_search_s"] = t.loop_search;
@@ -149,19 +171,43 @@ class SlamRun {
  private:
   parameters::SlamSettings settings_;
   slam::Slam slam_;
+  std::optional<slam::OccupancyGrid> reference_map_;
 };
 
-/** odometry() and slam_log(): the scans of a CARMEN log, a Radish keyframe log or a bag through a new run. */
+/** odometry() and slam_log(): the scans of a CARMEN log, a Radish keyframe log or a bag through a new run, fitted
+  * to the log as `polarscan odometry` / `slam` fit it: reference_map needs a reference pose on every scan, and
+  * where the log's timestamps repeat or go back, the run tracks in scan order (a RuntimeWarning says so, where
+  * the CLI says it on stderr). */
 std::unique_ptr<SlamRun> runLog(const std::string& path, const py::object& topic, bool keyframes,
                                 const py::kwargs& keywords, bool closures) {
-  auto run = std::make_unique<SlamRun>(settingsFromKeywords(keywords, closures));
+  parameters::SlamSettings settings = settingsFromKeywords(keywords, closures);
   if (!topic.is_none() && keyframes) throw py::value_error("give topic (a ROS bag) or keyframes=True (a Radish log), not both");
   const bool bag = !topic.is_none();
   if (!bag && path.size() > 4 && path.compare(path.size() - 4, 4, ".bag") == 0)
     throw py::value_error("topic: " + path + " is a ROS bag: give the sensor_msgs/LaserScan topic, e.g. topic='/scan'");
   const std::string bag_topic = bag ? topic.cast<std::string>() : std::string();
+  slam::ScanLog log;
+  {
+    py::gil_scoped_release release;
+    log = bag ? slam::readBagScans(path, bag_topic) : keyframes ? slam::readKeyframeScans(path) : slam::readCarmenScans(path);
+  }
+  if (settings.reference_map) {
+    try {
+      slam::requireReferencePoses(log);
+    } catch (const std::invalid_argument& e) {
+      throw py::value_error(std::string("keyword reference_map: ") + e.what());
+    }
+  }
+  const slam::TimestampCheck clock = slam::checkTimestamps(log);
+  if (!clock.usable()) {
+    settings.slam.odometry.use_timestamps = false;
+    const std::string message = log.source + ": " + clock.describe() +
+                                "; scan order is used instead (constant velocity per scan, no deskewing)";
+    if (PyErr_WarnEx(PyExc_RuntimeWarning, message.c_str(), 1) != 0) throw py::error_already_set();
+  }
+  auto run = std::make_unique<SlamRun>(settings);
   py::gil_scoped_release release;
-  run->run(bag ? slam::readBagScans(path, bag_topic) : keyframes ? slam::readKeyframeScans(path) : slam::readCarmenScans(path));
+  run->run(log);
   return run;
 }
 
@@ -236,9 +282,13 @@ void bindSlam(py::module_& m) {
        "Slam(loop_closures=False, **params) is the keyframe odometry of `polarscan odometry` alone. One Slam per\n"
        "thread: add() and finish() release the GIL.\n\n" +
        slamParameterDocs(true) + "\nloop_closures=False takes the options of `polarscan odometry`: no " +
-       "search_radius, max_candidates.").c_str())
+       closureOnlyOptions() + ".").c_str())
       .def(py::init([](bool loop_closures, const py::kwargs& keywords) {
-        return new SlamRun(settingsFromKeywords(keywords, loop_closures));
+        const parameters::SlamSettings settings = settingsFromKeywords(keywords, loop_closures);
+        if (settings.reference_map)
+          throw py::value_error("keyword reference_map: only slam_log() and odometry() draw it (from a keyframe "
+                                "log's reference poses)");
+        return new SlamRun(settings);
       }), py::kw_only(), py::arg("loop_closures") = true)
       .def("add", &SlamRun::add, py::arg("scan"), py::arg("odometry") = py::none(), py::arg("stamp") = py::none(),
            "Tracks one Scan; on a new keyframe, searches loop closures. odometry: the robot's (x [m], y [m],\n"
@@ -254,10 +304,15 @@ void bindSlam(py::module_& m) {
       .def_property_readonly("closures", [](const SlamRun& r) { return r.slam().closures(); },
                              "the accepted LoopClosures")
       .def("map", &SlamRun::map, "The OccupancyGrid of the keyframes at their current poses, of map_resolution.")
+      .def("reference_map", &SlamRun::referenceMap, py::return_value_policy::copy,
+           "The OccupancyGrid of every scan at the log's reference pose (GMapping's corrected poses of a keyframe\n"
+           "log), as map() draws the keyframes: `polarscan slam --reference-map`'s reference_map.*. Only after\n"
+           "slam_log() or odometry() with reference_map=True.")
       .def_property_readonly("stats", &SlamRun::stats,
                              "what the CLI's summary prints: scans, keyframes, failed, outvoted, fused and refined "
-                             "matches, closure_candidates, closures_accepted, optimizations, and seconds spent "
-                             "(matching_s, loop_search_s, optimization_s)")
+                             "matches, wide_basin (scans started from the correlative search), closure_candidates, "
+                             "closures_accepted, closure_searches (by branch and bound), optimizations, and seconds "
+                             "spent (matching_s, loop_search_s, optimization_s)")
       .def("__repr__", [](const SlamRun& r) {
         return "<polarscan.Slam " + std::to_string(r.slam().odometry().scans().size()) + " scans, " +
                std::to_string(r.slam().keyframes().size()) + " keyframes, " +

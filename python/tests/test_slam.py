@@ -40,7 +40,8 @@ def cli_error(cli, command, *args):
 
 def assert_cli_files(run, out, with_map=True):
     """`run`'s trajectory and map are what `polarscan slam|odometry --out OUT` wrote, byte for byte."""
-    rows = ["%.6f\t%.9f\t%.9f\t%.9f" % tuple(row) for row in run.trajectory]  # slam/src/trajectory.cpp's format
+    # slam/src/trajectory.cpp's format: t x y theta and the scan index (the row, one per scan of the log)
+    rows = ["%.6f\t%.9f\t%.9f\t%.9f\t%d" % (*row, i) for i, row in enumerate(run.trajectory)]
     assert rows == [line for line in (out / "trajectory.tsv").read_text().splitlines() if not line.startswith("#")]
     if not with_map:
         return
@@ -74,7 +75,15 @@ def test_slam_add_scan_by_scan_is_slam_log_bit_for_bit(mit_slam):
 
 def test_odometry_and_keyframe_logs_give_the_cli_trajectories(cli_run):
     assert_cli_files(polarscan.odometry(str(MIT_EXTRACT)), cli_run("odometry", MIT_EXTRACT), with_map=False)
-    assert_cli_files(polarscan.slam_log(str(RADISH), keyframes=True), cli_run("slam", "--keyframes", RADISH))
+    # Every keyframe of the extract is stamped 1.13486e+09: scan order, as the CLI runs it, and a warning where
+    # the CLI writes to stderr.
+    with pytest.warns(RuntimeWarning, match="19 of 20 scans repeat.*scan order is used"):
+        keyframes = polarscan.slam_log(str(RADISH), keyframes=True, reference_map=True)
+    out = cli_run("slam", "--keyframes", RADISH, "--reference-map")
+    assert_cli_files(keyframes, out)
+    reference = keyframes.reference_map()
+    pgm = (out / "reference_map.pgm").read_bytes()
+    assert pgm == f"P5\n{reference.shape[1]} {reference.shape[0]}\n255\n".encode() + reference.image.tobytes()
 
 
 def test_bags_give_the_cli_trajectory(cli_run):
@@ -87,17 +96,23 @@ def test_bags_give_the_cli_trajectory(cli_run):
 
 def test_keywords_are_the_cli_flags(cli_run):
     params = dict(matcher="psm+moved", keyframe_distance=0.5, keyframe_angle=15, odometry_noise=(0.01, 0.03, 2, 0.2),
-                  no_odometry_fusion=True, refine_keyframes=3, map_resolution=0.1, search_radius=3.0,
-                  max_candidates=2, max_range=20.0, max_rounds=1)
+                  no_odometry_fusion=True, refine_keyframes=3, wide_basin_vote=0.2, wide_basin_penalty=0.1,
+                  map_resolution=0.1, search_radius=3.0, closure_search_sigma=0.2, max_candidates=2, max_range=20.0,
+                  max_rounds=1)
     flags = ["--matcher", "psm+moved", "--keyframe-distance", "0.5", "--keyframe-angle", "15", "--odometry-noise",
-             "0.01,0.03,2,0.2", "--no-odometry-fusion", "--refine-keyframes", "3", "--map-resolution", "0.1",
-             "--search-radius", "3", "--max-candidates", "2", "--max-range", "20", "--max-rounds", "1"]
+             "0.01,0.03,2,0.2", "--no-odometry-fusion", "--refine-keyframes", "3", "--wide-basin-vote", "0.2",
+             "--wide-basin-penalty", "0.1", "--map-resolution", "0.1", "--search-radius", "3",
+             "--closure-search-sigma", "0.2", "--max-candidates", "2", "--max-range", "20", "--max-rounds", "1"]
     slam = polarscan.slam_log(str(MIT_EXTRACT), **params)
     assert_cli_files(slam, cli_run("slam", MIT_EXTRACT, *flags))
     assert slam.map().resolution == 0.1
     default = polarscan.slam_log(str(MIT_EXTRACT))
     assert slam.trajectory.shape == default.trajectory.shape
     assert not np.array_equal(slam.trajectory, default.trajectory)  # the parameters changed it
+    # Without the wide basin: PSM from the motion prior, as `--no-wide-basin`.
+    narrow = polarscan.odometry(str(MIT_EXTRACT), no_wide_basin=True)
+    assert_cli_files(narrow, cli_run("odometry", MIT_EXTRACT, "--no-wide-basin"), with_map=False)
+    assert narrow.stats["wide_basin"] == 0 < polarscan.odometry(str(MIT_EXTRACT)).stats["wide_basin"]
 
 
 @pytest.mark.parametrize("keyword, value, flag, text", [
@@ -106,6 +121,9 @@ def test_keywords_are_the_cli_flags(cli_run):
     ("matcher", "icp", "--matcher", "icp"),                         # not a SLAM matcher
     ("scan_timing", "6.67,-1", "--scan-timing", "6.67,-1"),         # negative
     ("map_resolution", 0, "--map-resolution", "0"),                 # out of range: the grid names it
+    ("wide_basin_vote", -0.1, "--wide-basin-vote", "-0.1"),         # out of range: WideBasinConfig names it
+    ("wide_basin_penalty", "steep", "--wide-basin-penalty", "steep"),  # not a number
+    ("closure_search_sigma", 0, "--closure-search-sigma", "0"),     # out of range: LoopClosureConfig names it
     ("max_range", "far", "--max-range", "far"),                     # the parameter table's
 ])
 def test_bad_values_raise_the_cli_errors(cli, keyword, value, flag, text, tmp_path):
@@ -118,6 +136,8 @@ def test_bad_values_raise_the_cli_errors(cli, keyword, value, flag, text, tmp_pa
 def test_unknown_keywords_are_named():
     with pytest.raises(ValueError, match="unknown keyword 'search_radius'.*keyframe_distance"):
         polarscan.odometry(str(MIT_EXTRACT), search_radius=3.0)  # `polarscan odometry` has no closure search
+    with pytest.raises(ValueError, match="unknown keyword 'closure_search_sigma'"):
+        polarscan.Slam(loop_closures=False, closure_search_sigma=0.5)
     with pytest.raises(ValueError, match="unknown keyword 'keyframe_distanse'"):
         polarscan.Slam(keyframe_distanse=0.3)
 
@@ -129,6 +149,12 @@ def test_inputs_are_checked(tmp_path):
         polarscan.slam_log(str(tmp_path / "scans.bag"))
     with pytest.raises(ValueError, match="not both"):
         polarscan.slam_log(str(RADISH), topic="/scan", keyframes=True)
+    with pytest.raises(ValueError, match="keyword reference_map: scan 0 of .* has no reference pose"):
+        polarscan.slam_log(str(MIT_EXTRACT), reference_map=True)
+    with pytest.raises(ValueError, match="reference_map=True"):
+        polarscan.odometry(str(MIT_EXTRACT)).reference_map()
+    with pytest.raises(ValueError, match="keyword reference_map: only slam_log"):
+        polarscan.Slam(reference_map=True)
     scan = next(m.scan for m in polarscan.read_carmen(str(MIT_EXTRACT)) if m.scan is not None)
     slam = polarscan.Slam()
     with pytest.raises(ValueError, match="odometry"):

@@ -34,8 +34,9 @@ TEST(SlamOptions, FlagsAreUniqueDocumentedAndApartFromTheParameterTable) {
   // `odometry` has the options of `slam` but the closure search's.
   std::set<std::string> odometry;
   for (const SlamOption* o : slamOptions(false)) odometry.insert(o->name);
-  EXPECT_EQ(odometry.size() + 2, slamOptions(true).size());
-  EXPECT_EQ(odometry.count("search_radius") + odometry.count("max_candidates"), 0u);
+  EXPECT_EQ(odometry.size() + 3, slamOptions(true).size());
+  EXPECT_EQ(odometry.count("search_radius") + odometry.count("closure_search_sigma") + odometry.count("max_candidates"), 0u);
+  EXPECT_EQ(odometry.count("no_wide_basin") + odometry.count("reference_map"), 2u) << "both commands take them";
   EXPECT_EQ(findSlamOption("scan_timing").flag(), "scan-timing");
   EXPECT_NE(errorOf([] { findSlamOption("scan_timinng"); }).find("known: matcher"), std::string::npos);
 }
@@ -53,15 +54,25 @@ TEST(SlamOptions, DefaultsAreTheCommandsAndTheMatchersAgree) {
   EXPECT_TRUE(s.slam.loop_closures);
   EXPECT_EQ(s.slam.loop_closure.search_radius, 2.0);
   EXPECT_FALSE(settings({}, false).slam.loop_closures);
+  // The wide basin's and the branch and bound closures' defaults are their configs'.
+  EXPECT_TRUE(o.wide_basin.enabled);
+  EXPECT_EQ(o.wide_basin.vote_margin, slam::WideBasinConfig().vote_margin);
+  EXPECT_EQ(o.wide_basin.matcher.translation_penalty, slam::WideBasinConfig::defaultMatcher().translation_penalty);
+  EXPECT_EQ(findSlamOption("wide_basin_vote").default_text, "0.3");
+  EXPECT_EQ(findSlamOption("wide_basin_penalty").default_text, "0.05");
+  EXPECT_EQ(s.slam.loop_closure.guess_search_sigma, 0.25);
+  EXPECT_FALSE(s.reference_map);
 }
 
 TEST(SlamOptions, EachOptionReachesItsField) {
   const SlamSettings s = settings({option("matcher", "psm+linear+moved"), option("keyframe_distance", "0.5"),
                                    option("keyframe_angle", "20"), option("odometry_noise", "0.01,0.03,2,0.2"),
                                    option("no_odometry_fusion", "true"), option("match_outlier_gate", ".inf"),
-                                   option("refine_keyframes", "0"), option("scan_timing", "6.67,13.33"),
-                                   option("map_resolution", "0.1"), option("search_radius", "12"),
-                                   option("max_candidates", "2")});
+                                   option("refine_keyframes", "0"), option("no_wide_basin", "true"),
+                                   option("wide_basin_vote", ".inf"), option("wide_basin_penalty", "0.2"),
+                                   option("scan_timing", "6.67,13.33"), option("map_resolution", "0.1"),
+                                   option("reference_map", "true"), option("search_radius", "12"),
+                                   option("closure_search_sigma", ".inf"), option("max_candidates", "2")});
   const slam::OdometryConfig& o = s.slam.odometry;
   EXPECT_TRUE(o.matcher.robust);
   EXPECT_EQ(o.matcher.robust_config.handling, MovedTargetHandling::kRestore);
@@ -75,6 +86,12 @@ TEST(SlamOptions, EachOptionReachesItsField) {
   EXPECT_FALSE(o.fuse_odometry);
   EXPECT_TRUE(std::isinf(o.match_outlier_gate));
   EXPECT_EQ(o.refinement_keyframes, 0u);
+  EXPECT_FALSE(o.wide_basin.enabled);
+  EXPECT_TRUE(std::isinf(o.wide_basin.vote_margin));
+  EXPECT_EQ(o.wide_basin.matcher.translation_penalty, 0.2);
+  EXPECT_EQ(o.wide_basin.matcher.rotation_penalty, slam::WideBasinConfig::defaultMatcher().rotation_penalty);
+  EXPECT_TRUE(s.reference_map);
+  EXPECT_TRUE(std::isinf(s.slam.loop_closure.guess_search_sigma));
   EXPECT_DOUBLE_EQ(o.timing.sweep_duration, 6.67e-3);
   EXPECT_DOUBLE_EQ(o.timing.interlace_delay, 13.33e-3);
   EXPECT_EQ(s.map.resolution, 0.1);
@@ -119,6 +136,16 @@ TEST(SlamOptions, BadNamesAndValuesAreNamed) {
             std::string::npos);
   EXPECT_NE(errorOf<std::invalid_argument>([] { settings({option("map_resolution", "0")}); }).find("resolution"),
             std::string::npos);
+  EXPECT_NE(errorOf<std::invalid_argument>([] { settings({option("wide_basin_vote", "-1")}); }).find("vote_margin"),
+            std::string::npos);
+  EXPECT_NE(errorOf<std::invalid_argument>([] { settings({option("wide_basin_penalty", ".inf")}); })
+                .find("translation_penalty"),
+            std::string::npos);
+  EXPECT_NE(errorOf<std::invalid_argument>([] { settings({option("closure_search_sigma", "0")}); })
+                .find("guess_search_sigma"),
+            std::string::npos);
+  EXPECT_EQ(errorOf([] { settings({option("wide_basin_penalty", "steep")}); }),
+            "--wide-basin-penalty: 'steep' is not a number [1/m^2]");
 }
 
 }  // namespace

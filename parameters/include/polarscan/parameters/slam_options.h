@@ -18,6 +18,9 @@ struct SlamSettings {
   slam::SlamConfig slam;
   /** \brief The occupancy grid of the map (its resolution is an option). */
   slam::OccupancyGridConfig map;
+  /** \brief Also draw the map of the log's reference poses (slam::referenceMap; --reference-map), which only a
+    * keyframe log has; default false. */
+  bool reference_map = false;
 };
 
 /** \brief One option of `polarscan odometry` and `polarscan slam` besides the matcher's parameter table: the

@@ -12,6 +12,7 @@
 #include <polarscan/slam/scan_frame.h>
 #include <polarscan/slam/scan_matcher.h>
 #include <polarscan/slam/scan_refinement.h>
+#include <polarscan/slam/wide_basin.h>
 
 namespace polarscan {
 namespace slam {
@@ -20,6 +21,8 @@ namespace slam {
 struct OdometryConfig {
   /** \brief The matcher of every scan against the current keyframe. */
   ScanMatcherConfig matcher;
+  /** \brief The correlative search against the last keyframes that PSM starts from. */
+  WideBasinConfig wide_basin;
   /** \brief A scan farther than this from the current keyframe becomes the next keyframe [m]; default 0.3;
     * range > 0 (0.2 to 0.5 change the MIT CSAIL relation errors by under 0.1 cm, docs/slam.md). */
   double keyframe_distance = 0.3;
@@ -80,6 +83,13 @@ struct OdometryConfig {
   /** \brief When the beams are measured: the returns are deskewed with the sensor's velocity (from the
     * match against the previous scan) before the refinement and the local map; default instantaneous. */
   ScanTiming timing;
+  /** \brief Trust the scans' timestamps: scale the constant-velocity prior to each scan's time step and
+    * deskew with the velocity per second; default true. False, and from the first scan whose timestamp does
+    * not follow the previous scan's (timestampFollows(): repeated, earlier or not finite) on: scan order,
+    * the constant-velocity prior repeats the last scan-to-scan motion and the returns are not deskewed
+    * (`timing` is in seconds, which such a log does not give). `polarscan odometry` and `slam` set it false
+    * for a log whose timestamps repeat or go back anywhere (checkTimestamps(), docs/slam.md). */
+  bool use_timestamps = true;
 
   /** \brief Throws std::invalid_argument naming the first parameter out of range. */
   void validate() const;
@@ -149,12 +159,17 @@ class KeyframeOdometry {
   void setKeyframePoses(const std::vector<Pose2>& poses);
   /** \brief Matches that did not converge so far. */
   std::size_t failedMatches() const { return failed_; }
+  /** \brief Scans whose PSM start the wide basin moved so far. */
+  std::size_t wideBasinMoves() const { return wide_basin_moves_; }
   /** \brief Matches refined against the local map so far. */
   std::size_t refinedMatches() const { return refined_; }
   /** \brief Matches fused with the odometry so far. */
   std::size_t fusedMatches() const { return fused_; }
   /** \brief Converged matches outvoted by the odometry and constant velocity so far (match_outlier_gate). */
   std::size_t outvotedMatches() const { return outvoted_; }
+  /** \brief False once tracking runs in scan order (OdometryConfig::use_timestamps false, or a timestamp that
+    * did not follow the previous scan's). */
+  bool timestampsUsed() const { return timed_; }
   const OdometryConfig& getConfig() const { return config_; }
 
  private:
@@ -179,8 +194,12 @@ class KeyframeOdometry {
   /** \brief Refines the converged match `m` (in place) of scan `points` against the local map, from the
     * motion `prior` where the map leaves a direction degenerate; true when the refinement converged. */
   bool refine(ScanMatch& m, const std::vector<Eigen::Vector2d>& points, const Pose2& prior);
-  /** \brief Rebuilds the local map around the current keyframe from the keyframes' current poses. */
+  /** \brief Rebuilds the local map and the wide basin's grid around the current keyframe from the keyframes'
+    * current poses. */
   void rebuildLocalMap();
+  /** \brief The wide basin's match from the motion prior `start` (current keyframe frame). */
+  CorrelativeMatch wideBasin(const std::vector<Eigen::Vector2d>& points, const Pose2& start,
+                                 const Eigen::Matrix3d& covariance);
 
   OdometryConfig config_;
   ScanMatcher matcher_;
@@ -194,7 +213,10 @@ class KeyframeOdometry {
   std::size_t outvoted_ = 0;
   std::size_t refined_ = 0;
   LocalMap local_map_;
+  CorrelativeScanMatcher wide_basin_;
   bool local_map_stale_ = true;
+  std::size_t wide_basin_moves_ = 0;
+  bool timed_ = true;
 };
 
 }  // namespace slam
