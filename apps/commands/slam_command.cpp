@@ -6,14 +6,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 
 #include <pcl/console/print.h>
 
+#include <polarscan/parameters/slam_options.h>
 #include <polarscan/slam/logged_scans.h>
 #include <polarscan/slam/map_files.h>
 #include <polarscan/slam/occupancy_grid.h>
 #include <polarscan/slam/slam.h>
-#include <polarscan/slam/timestamps.h>
 #include <polarscan/slam/trajectory.h>
 
 #include "cli_options.h"
@@ -21,7 +22,6 @@
 #include "matcher_options.h"
 #include "progress_bar.h"
 #include "svg_writer.h"
-#include "trajectory_eval.h"
 
 namespace po = boost::program_options;
 
@@ -29,9 +29,7 @@ namespace polarscan {
 namespace apps {
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
-
-void addInputOptions(CommandLine& cl) {
+void addInputOptions(CommandLine& cl, bool closures) {
   cl.positional("LOG", "CARMEN log (FLASER/ROBOTLASER1, plain or .gz); or give --bag or --keyframes", false);
   cl.options()
       ("bag", po::value<std::string>(), "ROS 1 bag instead of LOG (no odometry: constant velocity)")
@@ -39,33 +37,14 @@ void addInputOptions(CommandLine& cl) {
       ("keyframes", po::value<std::string>(),
        "GMapping-corrected Radish log instead of LOG: its keyframes, with the raw odometry as prior")
       ("out", po::value<std::string>(), "output directory (created)")
-      ("matcher", po::value<std::string>()->default_value("psm"),
-       "psm | psm+moved (the robust pipeline: remove what moved, rematch) | psm+linear+moved (restore it, linear interpolation)")
-      ("keyframe-distance", po::value<double>()->default_value(0.3), "new keyframe after this distance [m]")
-      ("keyframe-angle", po::value<double>()->default_value(10.0), "new keyframe after this turn [deg]")
-      ("odometry-noise", po::value<std::string>()->default_value("0.005,0.02,1,0.1"),
-       "wheel odometry noise T,TM,R,RR: sigma_t = T + TM * distance [m], sigma_theta = R [deg] + RR * turn "
-       "(fused with each match within a 3-dof chi^2 gate of 11.34)")
-      ("no-odometry-fusion", po::bool_switch(), "use the log's odometry as motion prior only, never fuse it")
-      ("match-outlier-gate", po::value<double>()->default_value(5.99),
-       "a match whose translation is farther than this from the odometry's and from constant velocity's is "
-       "outvoted and the odometry stands [chi^2, 2 dof]; inf: never")
-      ("refine-keyframes", po::value<std::size_t>()->default_value(5),
-       "refine every match against a local map of this many keyframes (point-to-line; 0: PSM alone)")
-      ("no-wide-basin", po::bool_switch(),
-       "start PSM from the motion prior, without the correlative search against the last keyframes")
-      ("wide-basin-vote", po::value<double>()->default_value(slam::WideBasinConfig().vote_margin),
-       "a match that agrees with the wide basin's pose is not outvoted by the odometry and constant velocity "
-       "where it scores this much more on the map than the motion prior [fraction]; inf: never")
-      ("wide-basin-penalty", po::value<double>()->default_value(slam::WideBasinConfig::defaultMatcher().translation_penalty),
-       "the wide basin's score loses this per squared metre from the motion prior, so that along a corridor "
-       "the prior's pose wins [1/m^2]")
-      ("map-resolution", po::value<double>()->default_value(0.05), "occupancy grid cell [m]")
-      ("reference-map", po::bool_switch(),
-       "slam: also draw reference_map.{pgm,yaml,png,svg} from the log's reference poses (a keyframe log's "
-       "GMapping-corrected poses), with the same grid writer")
       ("quiet", po::bool_switch(), "no summary on stdout");
-  addScanTimingOption(cl);
+  // The options of parameters/slam_options.h, which the Python keywords share.
+  for (const parameters::SlamOption* o : parameters::slamOptions(closures)) {
+    if (o->is_switch)
+      cl.options()(o->flag().c_str(), po::bool_switch(), o->describe().c_str());
+    else
+      cl.options()(o->flag().c_str(), po::value<std::string>(), o->describe().c_str());
+  }
   addMatcherOptions(cl);
 }
 
@@ -85,55 +64,22 @@ slam::ScanLog readInput(const CommandLine& cl) {
   return slam::readCarmenScans(cl.get<std::string>("LOG"));
 }
 
-slam::ScanMatcherConfig matcherConfig(const CommandLine& cl) {
-  evaluation::MatcherConfig m;
-  applyMatcherOptions(cl, m);
-  slam::ScanMatcherConfig config;
-  config.psm = m.psm;
-  config.sensor = m.psm_sensor;
-  const std::string matcher = cl.get<std::string>("matcher");
-  requireChoice(matcher, {"psm", "psm+moved", "psm+linear+moved"}, "--matcher");
-  config.robust = matcher != "psm";
-  if (matcher == "psm+linear+moved") config.robust_config.handling = MovedTargetHandling::kRestore;
-  return config;
-}
-
-slam::SlamConfig slamConfig(const CommandLine& cl, bool closures) {
-  slam::SlamConfig config;
-  config.loop_closures = closures;
-  config.odometry.matcher = matcherConfig(cl);
-  config.loop_closure.matcher = config.odometry.matcher;
-  config.odometry.keyframe_distance = cl.get<double>("keyframe-distance");
-  config.odometry.keyframe_angle = cl.get<double>("keyframe-angle") * kDegToRad;
-  const std::vector<std::string> noise = splitList(cl.get<std::string>("odometry-noise"));
-  try {
-    if (noise.size() != 4) throw std::invalid_argument("four values");
-    config.odometry.odometry_sigma_translation = std::stod(noise[0]);
-    config.odometry.odometry_sigma_per_metre = std::stod(noise[1]);
-    config.odometry.odometry_sigma_rotation = std::stod(noise[2]) * kDegToRad;
-    config.odometry.odometry_sigma_per_radian = std::stod(noise[3]);
-  } catch (const std::exception&) {
-    throw UsageError("--odometry-noise '" + cl.get<std::string>("odometry-noise") + "': expected T,TM,R,RR");
-  }
-  config.odometry.fuse_odometry = !cl.get<bool>("no-odometry-fusion");
-  config.odometry.match_outlier_gate = cl.get<double>("match-outlier-gate");
-  config.odometry.refinement_keyframes = cl.get<std::size_t>("refine-keyframes");
-  config.odometry.wide_basin.enabled = !cl.get<bool>("no-wide-basin");
-  config.odometry.wide_basin.vote_margin = cl.get<double>("wide-basin-vote");
-  config.odometry.wide_basin.matcher.translation_penalty = cl.get<double>("wide-basin-penalty");
-  config.odometry.timing = scanTimingOption(cl);
-  if (closures) {
-    config.loop_closure.search_radius = cl.get<double>("search-radius");
-    config.loop_closure.max_search_radius = std::max(config.loop_closure.max_search_radius, config.loop_closure.search_radius);
-    config.loop_closure.max_candidates = cl.get<std::size_t>("max-candidates");
-    config.loop_closure.guess_search_sigma = cl.get<double>("closure-search-sigma");
+/** \brief The settings of the flags given: the matcher's (--config, the parameter table's flags) and the options'.
+  * \throws UsageError naming the flag, or the parameter out of range. */
+parameters::SlamSettings slamSettings(const CommandLine& cl, bool closures) {
+  evaluation::MatcherConfig matcher;
+  applyMatcherOptions(cl, matcher);
+  std::vector<parameters::Assignment> given;
+  for (const parameters::SlamOption* o : parameters::slamOptions(closures)) {
+    const std::string flag = o->flag();
+    if (o->is_switch ? cl.get<bool>(flag) : cl.has(flag))
+      given.push_back({"slam", o->name, o->is_switch ? "true" : cl.get<std::string>(flag), "--" + flag});
   }
   try {
-    config.validate();
+    return parameters::slamSettings(matcher, given, closures);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
-  return config;
 }
 
 std::string outputDirectory(const CommandLine& cl) {
@@ -152,16 +98,11 @@ slam::Trajectory timed(const slam::ScanLog& log, const std::vector<slam::Pose2>&
   return t;
 }
 
-/** \brief NAME.pgm + NAME.yaml, NAME.png, NAME.svg of `scans` at `poses`: occupied cells, the trajectory `path`
-  * and the closures (pairs of positions). */
-void writeMaps(const std::string& dir, const std::string& name, const CommandLine& cl,
-               const std::vector<PolarScan>& scans, const std::vector<slam::Pose2>& poses,
+/** \brief NAME.pgm + NAME.yaml, NAME.png, NAME.svg of `grid`: occupied cells, the trajectory `path` and the
+  * closures (pairs of positions). */
+void writeMaps(const std::string& dir, const std::string& name, const slam::OccupancyGrid& grid,
                const std::vector<slam::Pose2>& path,
                const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& closures) {
-  slam::OccupancyGridConfig grid_config;
-  grid_config.resolution = cl.get<double>("map-resolution");
-  slam::OccupancyGrid grid(grid_config);
-  grid.build(scans, poses);
   slam::writeMapPgm(dir + "/" + name + ".pgm", grid);
   slam::writeMapYaml(dir + "/" + name + ".yaml", name + ".pgm", grid);
   slam::writeMapPng(dir + "/" + name + ".png", grid);
@@ -186,25 +127,17 @@ void writeMaps(const std::string& dir, const std::string& name, const CommandLin
 
 /** \brief The SLAM map (map.*) from the optimised keyframes; with --reference-map also reference_map.* from
   * the log's reference poses of every scan (GMapping's corrected poses of a keyframe log), same writer. */
-void writeMaps(const std::string& dir, const CommandLine& cl, const slam::Slam& slam, const slam::ScanLog& log) {
-  std::vector<PolarScan> scans;
-  std::vector<slam::Pose2> poses;
-  for (const slam::Keyframe& k : slam.keyframes()) {
-    scans.push_back(k.scan);
-    poses.push_back(k.pose);
-  }
+void writeMaps(const std::string& dir, const parameters::SlamSettings& settings, const slam::Slam& slam,
+               const slam::ScanLog& log) {
+  const std::vector<slam::Keyframe>& keyframes = slam.keyframes();
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> closures;
   for (const slam::LoopClosure& c : slam.closures())
-    closures.emplace_back(poses[c.constraint.from].head<2>(), poses[c.constraint.to].head<2>());
-  writeMaps(dir, "map", cl, scans, poses, slam.trajectory(), closures);
-  if (!cl.get<bool>("reference-map")) return;
-  scans.clear();
-  poses.clear();
-  for (const slam::LoggedScan& s : log.scans) {  // run() checked that every scan has one
-    scans.push_back(s.frame.scan);
-    poses.push_back(*s.reference);
-  }
-  writeMaps(dir, "reference_map", cl, scans, poses, poses, {});
+    closures.emplace_back(keyframes[c.constraint.from].pose.head<2>(), keyframes[c.constraint.to].pose.head<2>());
+  writeMaps(dir, "map", slam::keyframeMap(slam, settings.map), slam.trajectory(), closures);
+  if (!settings.reference_map) return;
+  std::vector<slam::Pose2> poses;
+  for (const slam::LoggedScan& s : log.scans) poses.push_back(*s.reference);  // run() checked that every scan has one
+  writeMaps(dir, "reference_map", slam::referenceMap(log, settings.map), poses, {});
 }
 
 void printSummary(const slam::ScanLog& log, const slam::Slam& slam, double total_seconds, const std::string& dir,
@@ -255,28 +188,21 @@ int run(const std::vector<std::string>& args, bool closures) {
                             "and DIR/trajectory.tum; with the log's odometry also DIR/log_odometry.tsv. Where the\n"
                             "log's timestamps repeat or go back, scan order stands in for time (said on stderr).\n"
                             "Exit status: 0 done, 2 bad input or usage.");
-  addInputOptions(cl);
-  if (closures)
-    cl.options()
-        ("search-radius", po::value<double>()->default_value(2.0), "loop candidates within this distance (+3 sigma) [m]")
-        ("closure-search-sigma", po::value<double>()->default_value(0.25),
-         "above this uncertainty of a loop candidate [m], search it by branch and bound over its submap "
-         "(a window of at least +-7 m / +-30 deg) before PSM verifies; inf: PSM from the graph's guess only")
-        ("max-candidates", po::value<std::size_t>()->default_value(5), "loop candidates verified per keyframe");
+  addInputOptions(cl, closures);
   if (!cl.parse(args)) return kExitOk;
-  slam::SlamConfig config = slamConfig(cl, closures);
+  parameters::SlamSettings settings = slamSettings(cl, closures);
   const std::string dir = outputDirectory(cl);
   const slam::ScanLog log = readInput(cl);
-  if (closures && cl.get<bool>("reference-map"))
-    for (std::size_t i = 0; i < log.scans.size(); ++i)
-      if (!log.scans[i].reference)
-        throw UsageError("--reference-map: scan " + std::to_string(i) + " of " + log.source +
-                         " has no reference pose (only keyframe logs have them)");
-  std::vector<double> times;
-  for (const auto& s : log.scans) times.push_back(s.frame.timestamp);
-  const slam::TimestampCheck clock = slam::checkTimestamps(times);
+  if (closures && settings.reference_map) {
+    try {
+      slam::requireReferencePoses(log);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--reference-map: ") + e.what());
+    }
+  }
+  const slam::TimestampCheck clock = slam::checkTimestamps(log);
   if (!clock.usable()) {
-    config.odometry.use_timestamps = false;
+    settings.slam.odometry.use_timestamps = false;
     std::fprintf(stderr,
                  "polarscan %s: %s: %s; scan order is used instead (constant velocity per scan, no deskewing; "
                  "trajectory.tsv keys each pose by its scan index, trajectory.tum is timed by it)\n",
@@ -285,7 +211,7 @@ int run(const std::vector<std::string>& args, bool closures) {
 
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   const auto start = std::chrono::steady_clock::now();
-  slam::Slam slam(config);
+  slam::Slam slam(settings.slam);
   slam.setOrigin(log.origin);
   ProgressBar bar("scans");
   for (std::size_t i = 0; i < log.scans.size(); ++i) {
@@ -304,7 +230,7 @@ int run(const std::vector<std::string>& args, bool closures) {
     if (std::all_of(odometry.begin(), odometry.end(), [](const slam::Pose2& p) { return p.allFinite(); }))
       slam::writeTrajectoryTsv(dir + "/log_odometry.tsv", timed(log, odometry));
   }
-  if (closures) writeMaps(dir, cl, slam, log);
+  if (closures) writeMaps(dir, settings, slam, log);
   if (!cl.get<bool>("quiet")) printSummary(log, slam, seconds, dir, closures);
   return kExitOk;
 }

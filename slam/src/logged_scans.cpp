@@ -90,5 +90,31 @@ ScanLog readBagScans(const std::string& path, const std::string& topic) {
 #endif
 }
 
+TimestampCheck checkTimestamps(const ScanLog& log) {
+  std::vector<double> times;
+  for (const LoggedScan& s : log.scans) times.push_back(s.frame.timestamp);
+  return checkTimestamps(times);
+}
+
+void requireReferencePoses(const ScanLog& log) {
+  for (std::size_t i = 0; i < log.scans.size(); ++i)
+    if (!log.scans[i].reference)
+      throw std::invalid_argument("scan " + std::to_string(i) + " of " + log.source +
+                                  " has no reference pose (only keyframe logs have them)");
+}
+
+OccupancyGrid referenceMap(const ScanLog& log, const OccupancyGridConfig& config) {
+  requireReferencePoses(log);
+  std::vector<PolarScan> scans;
+  std::vector<Pose2> poses;
+  for (const LoggedScan& s : log.scans) {
+    scans.push_back(s.frame.scan);
+    poses.push_back(*s.reference);
+  }
+  OccupancyGrid grid(config);
+  grid.build(scans, poses);
+  return grid;
+}
+
 }  // namespace slam
 }  // namespace polarscan
