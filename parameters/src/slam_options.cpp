@@ -77,6 +77,10 @@ std::vector<SlamOption> buildOptions() {
       {"no_wide_basin", "true or false",
        "start PSM from the motion prior, without the correlative search against the last keyframes", "false",
        [](Settings& s, Text v) { s.slam.odometry.wide_basin.enabled = !parseBool(v); }, !kClosures, kSwitch},
+      {"no_noise_scale", "true or false",
+       "keep the odometry's and constant velocity's noise models as configured, instead of scaling them online "
+       "to their errors against the matches",
+       "false", [](Settings& s, Text v) { s.slam.odometry.noise_scale.enabled = !parseBool(v); }, !kClosures, kSwitch},
       {"wide_basin_vote", "a number [fraction]",
        "a match that agrees with the wide basin's pose is not outvoted by the odometry and constant velocity "
        "where it scores this much more on the map than the motion prior [fraction]; inf: never",

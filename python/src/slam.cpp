@@ -156,6 +156,10 @@ class SlamRun {
     d["fused"] = o.fusedMatches();
     d["refined"] = o.refinedMatches();
     d["wide_basin"] = o.wideBasinMoves();
+    // The online scales of the two priors' noise models (translation, rotation).
+    d["odometry_noise_scale"] = py::make_tuple(o.odometryNoise().translation(), o.odometryNoise().rotation());
+    d["constant_velocity_noise_scale"] =
+        py::make_tuple(o.constantVelocityNoise().translation(), o.constantVelocityNoise().rotation());
     d["closure_candidates"] = c.candidates;
     d["closures_accepted"] = c.accepted;
     d["closure_searches"] = c.searches;

@@ -38,7 +38,9 @@ TEST(ParameterTable, NamesAreUniqueDocumentedAndDefaultsAreValid) {
   std::set<std::string> flags;
   for (const auto& p : parameterTable()) {
     EXPECT_TRUE(flags.insert(p.flag()).second) << "flag --" << p.flag() << " twice";
-    if (!p.alias.empty()) EXPECT_TRUE(flags.insert(p.alias).second) << p.alias;
+    if (!p.alias.empty()) {
+      EXPECT_TRUE(flags.insert(p.alias).second) << p.alias;
+    }
     EXPECT_FALSE(p.range.empty()) << p.key();
     EXPECT_FALSE(p.help.empty()) << p.key();
     EXPECT_TRUE(p.parse && p.valid) << p.key();

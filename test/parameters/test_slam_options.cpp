@@ -56,6 +56,7 @@ TEST(SlamOptions, DefaultsAreTheCommandsAndTheMatchersAgree) {
   EXPECT_FALSE(settings({}, false).slam.loop_closures);
   // The wide basin's and the branch and bound closures' defaults are their configs'.
   EXPECT_TRUE(o.wide_basin.enabled);
+  EXPECT_TRUE(o.noise_scale.enabled);
   EXPECT_EQ(o.wide_basin.vote_margin, slam::WideBasinConfig().vote_margin);
   EXPECT_EQ(o.wide_basin.matcher.translation_penalty, slam::WideBasinConfig::defaultMatcher().translation_penalty);
   EXPECT_EQ(findSlamOption("wide_basin_vote").default_text, "0.3");
@@ -69,7 +70,8 @@ TEST(SlamOptions, EachOptionReachesItsField) {
                                    option("keyframe_angle", "20"), option("odometry_noise", "0.01,0.03,2,0.2"),
                                    option("no_odometry_fusion", "true"), option("match_outlier_gate", ".inf"),
                                    option("refine_keyframes", "0"), option("no_wide_basin", "true"),
-                                   option("wide_basin_vote", ".inf"), option("wide_basin_penalty", "0.2"),
+                                   option("no_noise_scale", "true"), option("wide_basin_vote", ".inf"),
+                                   option("wide_basin_penalty", "0.2"),
                                    option("scan_timing", "6.67,13.33"), option("map_resolution", "0.1"),
                                    option("reference_map", "true"), option("search_radius", "12"),
                                    option("closure_search_sigma", ".inf"), option("max_candidates", "2")});
@@ -87,6 +89,7 @@ TEST(SlamOptions, EachOptionReachesItsField) {
   EXPECT_TRUE(std::isinf(o.match_outlier_gate));
   EXPECT_EQ(o.refinement_keyframes, 0u);
   EXPECT_FALSE(o.wide_basin.enabled);
+  EXPECT_FALSE(o.noise_scale.enabled);
   EXPECT_TRUE(std::isinf(o.wide_basin.vote_margin));
   EXPECT_EQ(o.wide_basin.matcher.translation_penalty, 0.2);
   EXPECT_EQ(o.wide_basin.matcher.rotation_penalty, slam::WideBasinConfig::defaultMatcher().rotation_penalty);

@@ -77,9 +77,10 @@ TEST(SlamRealData, WholeMitCsailLogOnAllRelations) {
   const Trajectory trajectory = runOn(log, true, false, lms200Interlaced());
   const RelationEvaluation slam = evaluateRelations(trajectory, relations);
   ASSERT_EQ(slam.errors.size(), 1172u);
-  // Measured (docs/slam.md): PSM odometry 51 cm / 1.9 deg (its drift on the 128 long relations), SLAM 2.6 cm /
-  // 0.32 deg. The loops must close: SLAM well under a tenth of the odometry's error.
-  EXPECT_GT(psm.statistics.mean_translation, 0.2);
+  // Measured (docs/slam.md): PSM odometry 14 cm / 0.45 deg (its drift on the 128 long relations; 26 cm / 0.94 deg
+  // before the noise models were scaled online), SLAM 2.6 cm / 0.33 deg. The loops must close: SLAM under a
+  // quarter of the odometry's error.
+  EXPECT_LT(slam.statistics.mean_translation, 0.25 * psm.statistics.mean_translation);
   EXPECT_LT(slam.statistics.mean_translation, 0.03);
   EXPECT_LT(slam.statistics.mean_rotation, 0.35 * kDeg);
   EXPECT_LT(slam.statistics.max_translation, 0.5);
