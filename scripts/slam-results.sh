@@ -25,6 +25,7 @@ cp "$work/mit/map.svg" "$figs/slam-mit-csail.svg"
     "keyframe angle 20 deg:--keyframe-angle 20" "search radius 1 m:--search-radius 1" "search radius 4 m:--search-radius 4" \
     "max candidates 2:--max-candidates 2" "max candidates 10:--max-candidates 10" \
     "match outlier gate 9.21:--match-outlier-gate 9.21" "never outvote a match:--match-outlier-gate inf" \
+    "no online noise scale:--no-noise-scale" \
     "odometry noise x0.4:--odometry-noise 0.002,0.008,0.4,0.04" "odometry noise x2.5:--odometry-noise 0.0125,0.05,2.5,0.25" \
     "matcher psm+moved:--matcher psm+moved" "matcher psm+linear+moved:--matcher psm+linear+moved" \
     "no refinement (PSM alone):--refine-keyframes 0" "refinement keyframes 1:--refine-keyframes 1" \
