@@ -86,6 +86,11 @@ std::vector<SlamOption> buildOptions() {
        "where it scores this much more on the map than the motion prior [fraction]; inf: never",
        formatDouble(slam::WideBasinConfig().vote_margin),
        [](Settings& s, Text v) { s.slam.odometry.wide_basin.vote_margin = parseReal(v); }},
+      {"dispute_margin", "a number [fraction]",
+       "a match the odometry disputes (outside its fusion gate) stands only where it scores this much more on the "
+       "map than the odometry's pose; otherwise the odometry stands [fraction]; inf: the odometry always wins",
+       formatDouble(slam::WideBasinConfig().dispute_margin),
+       [](Settings& s, Text v) { s.slam.odometry.wide_basin.dispute_margin = parseReal(v); }},
       {"wide_basin_penalty", "a number [1/m^2]",
        "the wide basin's score loses this per squared metre from the motion prior, so that along a corridor "
        "the prior's pose wins [1/m^2]",

@@ -153,6 +153,7 @@ class SlamRun {
     d["keyframes"] = o.keyframes().size();
     d["failed"] = o.failedMatches();
     d["outvoted"] = o.outvotedMatches();
+    d["disputed"] = o.disputedMatches();
     d["fused"] = o.fusedMatches();
     d["refined"] = o.refinedMatches();
     d["wide_basin"] = o.wideBasinMoves();

@@ -286,6 +286,14 @@ bool KeyframeOdometry::add(const ScanFrame& frame) {
   } else if (wide) {
     points = returns;
   }
+  // A match the odometry disputes (beyond the fusion gate) stands only where it lays the scan clearly better on
+  // the map than the odometry does; where the map cannot tell them apart, the odometry stands.
+  if (m.converged && wide && odometry_motion && last_odometry_ &&
+      !(distance(m, *odometry_motion, priorCovariance(*odometry_motion, true)) <= config_.odometry_gate) &&
+      !(wide_basin_.score(returns, m.pose) > wide_basin_.score(returns, *odometry_motion) + config_.wide_basin.dispute_margin)) {
+    m = ScanMatch();
+    ++disputed_;
+  }
   if (m.converged) measurePriors(m, odometry_motion, frame.timestamp);
   const bool fused = m.converged && config_.fuse_odometry && odometry_motion && fuse(m, *odometry_motion);
   if (fused) ++fused_;
@@ -298,6 +306,12 @@ bool KeyframeOdometry::add(const ScanFrame& frame) {
   const Eigen::Matrix3d covariance =
       m.converged ? edgeCovariance(m.covariance) : priorCovariance(relative, odometry_motion.has_value());
   constraints_.push_back({k, k + 1, relative, covariance, m.converged});
+  if (m.converged && !fused && config_.fuse_odometry && odometry_motion) {
+    PoseConstraint& c = constraints_.back();
+    c.disputed = true;
+    c.odometry = *odometry_motion;
+    c.odometry_covariance = priorCovariance(*odometry_motion, true);
+  }
   keyframes_.push_back(
       {scans_.size() - 1, frame.timestamp, frame.scan, compose(keyframe.pose, relative), frame.odometry, std::move(points)});
   local_map_stale_ = true;

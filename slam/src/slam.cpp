@@ -32,7 +32,11 @@ void Slam::add(const ScanFrame& frame) {
   if (!keyframe) return;
   const auto& keyframes = odometry_.keyframes();
   graph_.addNode(keyframes.back().pose);
-  if (keyframes.size() > 1) graph_.addConstraint(odometry_.constraints().back(), false);
+  if (keyframes.size() > 1) {
+    const PoseConstraint& c = odometry_.constraints().back();
+    graph_.addConstraint(c, c.disputed);
+    if (c.disputed) graph_.addConstraint({c.from, c.to, c.odometry, c.odometry_covariance, false}, true);
+  }
   if (!config_.loop_closures) return;
   const auto search = Clock::now();
   const std::vector<LoopClosure> found = detector_.detect(keyframes, odometry_.constraints());

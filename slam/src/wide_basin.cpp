@@ -24,6 +24,7 @@ void WideBasinConfig::validate() const {
     throwOutOfRange("wide basin", "agreement_translation", agreement_translation, ">= 0");
   if (!(agreement_rotation >= 0.0)) throwOutOfRange("wide basin", "agreement_rotation", agreement_rotation, ">= 0");
   if (!(vote_margin >= 0.0)) throwOutOfRange("wide basin", "vote_margin", vote_margin, ">= 0");
+  if (!(dispute_margin >= 0.0)) throwOutOfRange("wide basin", "dispute_margin", dispute_margin, ">= 0");
 }
 
 CorrelativeMatcherConfig WideBasinConfig::defaultMatcher() {

@@ -58,6 +58,7 @@ TEST(SlamOptions, DefaultsAreTheCommandsAndTheMatchersAgree) {
   EXPECT_TRUE(o.wide_basin.enabled);
   EXPECT_TRUE(o.noise_scale.enabled);
   EXPECT_EQ(o.wide_basin.vote_margin, slam::WideBasinConfig().vote_margin);
+  EXPECT_EQ(o.wide_basin.dispute_margin, slam::WideBasinConfig().dispute_margin);
   EXPECT_EQ(o.wide_basin.matcher.translation_penalty, slam::WideBasinConfig::defaultMatcher().translation_penalty);
   EXPECT_EQ(findSlamOption("wide_basin_vote").default_text, "0.3");
   EXPECT_EQ(findSlamOption("wide_basin_penalty").default_text, "0.05");
@@ -71,7 +72,7 @@ TEST(SlamOptions, EachOptionReachesItsField) {
                                    option("no_odometry_fusion", "true"), option("match_outlier_gate", ".inf"),
                                    option("refine_keyframes", "0"), option("no_wide_basin", "true"),
                                    option("no_noise_scale", "true"), option("wide_basin_vote", ".inf"),
-                                   option("wide_basin_penalty", "0.2"),
+                                   option("dispute_margin", "0.2"), option("wide_basin_penalty", "0.2"),
                                    option("scan_timing", "6.67,13.33"), option("map_resolution", "0.1"),
                                    option("reference_map", "true"), option("search_radius", "12"),
                                    option("closure_search_sigma", ".inf"), option("max_candidates", "2")});
@@ -91,6 +92,7 @@ TEST(SlamOptions, EachOptionReachesItsField) {
   EXPECT_FALSE(o.wide_basin.enabled);
   EXPECT_FALSE(o.noise_scale.enabled);
   EXPECT_TRUE(std::isinf(o.wide_basin.vote_margin));
+  EXPECT_EQ(o.wide_basin.dispute_margin, 0.2);
   EXPECT_EQ(o.wide_basin.matcher.translation_penalty, 0.2);
   EXPECT_EQ(o.wide_basin.matcher.rotation_penalty, slam::WideBasinConfig::defaultMatcher().rotation_penalty);
   EXPECT_TRUE(s.reference_map);

@@ -118,6 +118,11 @@ struct PoseConstraint {
   Pose2 relative = Pose2::Zero();  ///< pose of `to` in the frame of `from` [m, m, rad]
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();  ///< [m^2, rad^2]
   bool matched = false;  ///< false: the motion prior (the match failed)
+  /** \brief The match and the log's odometry disagreed beyond OdometryConfig::odometry_gate: the pose graph
+    * takes both, each under the robust loss, and the loop closures decide between them. */
+  bool disputed = false;
+  Pose2 odometry = Pose2::Zero();  ///< where disputed: the odometry's relative pose [m, m, rad]
+  Eigen::Matrix3d odometry_covariance = Eigen::Matrix3d::Identity();  ///< its (scaled) covariance [m^2, rad^2]
 };
 
 /** \brief Where one scan of the sequence is: relative to the keyframe it was matched against. */
@@ -176,6 +181,9 @@ class KeyframeOdometry {
   const NoiseScale& odometryNoise() const { return odometry_noise_; }
   /** \brief The same for the constant-velocity prior. */
   const NoiseScale& constantVelocityNoise() const { return constant_velocity_noise_; }
+  /** \brief Converged matches the odometry disputed and the map could not settle so far (the odometry stood;
+    * WideBasinConfig::dispute_margin). */
+  std::size_t disputedMatches() const { return disputed_; }
   /** \brief False once tracking runs in scan order (OdometryConfig::use_timestamps false, or a timestamp that
     * did not follow the previous scan's). */
   bool timestampsUsed() const { return timed_; }
@@ -226,6 +234,7 @@ class KeyframeOdometry {
   std::size_t failed_ = 0;
   std::size_t fused_ = 0;
   std::size_t outvoted_ = 0;
+  std::size_t disputed_ = 0;
   std::size_t refined_ = 0;
   LocalMap local_map_;
   CorrelativeScanMatcher wide_basin_;

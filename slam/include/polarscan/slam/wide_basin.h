@@ -42,6 +42,12 @@ struct WideBasinConfig {
   double agreement_translation = 0.15;
   double agreement_rotation = 3.0 * M_PI / 180.0;
   double vote_margin = 0.3;
+  /** \brief A converged match that the wheel odometry disputes (outside OdometryConfig::odometry_gate under the
+    * odometry's scaled noise) stands only where its score on the map beats the odometry pose's by more than
+    * this; otherwise the odometry stands (a match 6 deg off on a straight corridor, 77 deg off in a turn: the
+    * Radish infinite-corridor and fhw logs) [fraction]; default 0.05; range >= 0; inf: the odometry always
+    * wins a dispute (0.03 to 0.05 leave MIT CSAIL within 0.03 cm, 0.1 costs it 0.09 cm). */
+  double dispute_margin = 0.05;
 
   /** \brief Throws std::invalid_argument naming the first parameter out of range. */
   void validate() const;
