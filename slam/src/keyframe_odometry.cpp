@@ -155,11 +155,13 @@ double KeyframeOdometry::translationDistance(const ScanMatch& m, const Pose2& mo
 }
 
 bool KeyframeOdometry::outvotedByPriors(const ScanMatch& m, const Pose2& odometry_motion, double timestamp) const {
+  // The models as configured, not scaled: the scale is a median, and the errors that matter here are the
+  // rare large ones (a wheel odometry that stalls in a turn), which a scale under 1 would let outvote the match.
   const std::optional<Pose2> constant = constantVelocityPrior(timestamp);
-  if (!constant || !(translationDistance(m, odometry_motion, priorCovariance(odometry_motion, true)) > config_.match_outlier_gate))
+  if (!constant || !(translationDistance(m, odometry_motion, modelCovariance(odometry_motion, true)) > config_.match_outlier_gate))
     return false;
   const Pose2 last = scanPose(scans_.size() - 1);
-  return translationDistance(m, between(keyframes_.back().pose, *constant), priorCovariance(between(last, *constant), false)) >
+  return translationDistance(m, between(keyframes_.back().pose, *constant), modelCovariance(between(last, *constant), false)) >
          config_.match_outlier_gate;
 }
 
@@ -270,6 +272,21 @@ bool KeyframeOdometry::add(const ScanFrame& frame) {
     if (!m.converged || candidate.mean_residual < m.mean_residual) {
       m = candidate;
       guess = prior;
+    }
+  }
+  // Without odometry, before the prior stands: the lost-track window around standing still (a robot that
+  // turned or drove farther than its last motion says, the keyframes of a log without odometry; it would
+  // otherwise stay where it is, since constant velocity then predicts no motion).
+  if (!m.converged && !outvoted && wide && !odometry_motion) {
+    const Pose2 still = between(keyframe.pose, last);
+    const WideBasinConfig& w = config_.wide_basin;
+    const CorrelativeMatch map = wide_basin_.match(
+        returns, still, SearchWindow{w.lost_window_translation, w.lost_window_translation, w.lost_window_rotation});
+    const ScanMatch widest = map.converged ? matcher_.match(frame.scan, map.pose) : ScanMatch();
+    if (widest.converged) {
+      m = widest;
+      guess = still;
+      ++widened_;
     }
   }
   if (!m.converged) ++(outvoted ? outvoted_ : failed_);

@@ -25,6 +25,10 @@ void WideBasinConfig::validate() const {
   if (!(agreement_rotation >= 0.0)) throwOutOfRange("wide basin", "agreement_rotation", agreement_rotation, ">= 0");
   if (!(vote_margin >= 0.0)) throwOutOfRange("wide basin", "vote_margin", vote_margin, ">= 0");
   if (!(dispute_margin >= 0.0)) throwOutOfRange("wide basin", "dispute_margin", dispute_margin, ">= 0");
+  if (!(lost_window_translation > 0.0) || !std::isfinite(lost_window_translation))
+    throwOutOfRange("wide basin", "lost_window_translation", lost_window_translation, "> 0");
+  if (!(lost_window_rotation > 0.0) || !std::isfinite(lost_window_rotation))
+    throwOutOfRange("wide basin", "lost_window_rotation", lost_window_rotation, "> 0");
 }
 
 CorrelativeMatcherConfig WideBasinConfig::defaultMatcher() {

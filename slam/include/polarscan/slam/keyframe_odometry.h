@@ -67,8 +67,9 @@ struct OdometryConfig {
   double prior_sigma_per_metre = 0.1;
   double prior_sigma_per_radian = 0.1;
   /** \brief The odometry's and the constant-velocity prior's noise models are scaled online to their errors
-    * against the converged matches (NoiseScale, one per prior): the fusion, the outlier vote, the wide basin's
-    * window and a failed match's edge use the scaled model. */
+    * against the converged matches (NoiseScale, one per prior): the fusion, the wide basin's window and a failed
+    * match's edge use the scaled model; the outlier vote (match_outlier_gate) keeps the
+    * configured one, for the rare large errors a median does not see. */
   NoiseScaleConfig noise_scale;
   /** \brief When the odometry prior and the constant-velocity prior differ by more than this, both are
     * matched from and the match with the smaller mean residual is kept (wheel odometry that stalls and then
@@ -181,6 +182,9 @@ class KeyframeOdometry {
   const NoiseScale& odometryNoise() const { return odometry_noise_; }
   /** \brief The same for the constant-velocity prior. */
   const NoiseScale& constantVelocityNoise() const { return constant_velocity_noise_; }
+  /** \brief Scans without odometry whose match failed from every prior and converged from the wide basin's
+    * lost-track window around standing still so far (WideBasinConfig::lost_window_translation). */
+  std::size_t widenedMatches() const { return widened_; }
   /** \brief Converged matches the odometry disputed and the map could not settle so far (the odometry stood;
     * WideBasinConfig::dispute_margin). */
   std::size_t disputedMatches() const { return disputed_; }
@@ -235,6 +239,7 @@ class KeyframeOdometry {
   std::size_t fused_ = 0;
   std::size_t outvoted_ = 0;
   std::size_t disputed_ = 0;
+  std::size_t widened_ = 0;
   std::size_t refined_ = 0;
   LocalMap local_map_;
   CorrelativeScanMatcher wide_basin_;

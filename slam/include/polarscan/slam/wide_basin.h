@@ -48,6 +48,12 @@ struct WideBasinConfig {
     * Radish infinite-corridor and fhw logs) [fraction]; default 0.05; range >= 0; inf: the odometry always
     * wins a dispute (0.03 to 0.05 leave MIT CSAIL within 0.03 cm, 0.1 costs it 0.09 cm). */
   double dispute_margin = 0.05;
+  /** \brief A scan without odometry whose match failed from every prior is searched once more around standing
+    * still, over +-lost_window_translation [m] and +-lost_window_rotation [rad], before the prior stands (the
+    * Radish orebro log: no odometry, keyframes up to 3 m and 0.75 rad apart); defaults 3 m and 60 deg; ranges
+    * > 0 (1 m / 45 deg: orebro 10.2 m ATE, 3 m / 60 deg: 7.6 m). */
+  double lost_window_translation = 3.0;
+  double lost_window_rotation = 60.0 * M_PI / 180.0;
 
   /** \brief Throws std::invalid_argument naming the first parameter out of range. */
   void validate() const;
