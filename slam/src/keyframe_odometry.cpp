@@ -200,10 +200,7 @@ CorrelativeMatch KeyframeOdometry::wideBasin(const std::vector<Eigen::Vector2d>&
                                              const Eigen::Matrix3d& covariance) {
   if (local_map_stale_) rebuildLocalMap();
   const WideBasinConfig& w = config_.wide_basin;
-  const CorrelativeMatch c =
-      wide_basin_.match(points, start,
-                        searchWindow(covariance, w.sigma_count, w.min_window_translation, w.max_window_translation,
-                                     w.min_window_rotation, w.max_window_rotation));
+  const CorrelativeMatch c = wide_basin_.match(points, start, searchWindow(covariance, w.sigma_count, w.window));
   if (c.converged) ++wide_basin_moves_;
   return c;
 }

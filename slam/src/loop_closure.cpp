@@ -7,13 +7,14 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "parameter_error.h"
+
 namespace polarscan {
 namespace slam {
 
 namespace {
 void require(bool ok, const char* name, double value, const char* range) {
-  if (!ok) throw std::invalid_argument(std::string("loop closure ") + name + " = " + std::to_string(value) +
-                                       " is out of range (" + range + ")");
+  if (!ok) throwOutOfRange("loop closure", name, value, range);
 }
 double largestTranslationSigma(const Eigen::Matrix3d& covariance) {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(covariance.topLeftCorner<2, 2>());
@@ -31,12 +32,7 @@ void LoopClosureConfig::validate() const {
   require(guess_search_sigma > 0.0, "guess_search_sigma", guess_search_sigma, "> 0");
   correlative.validate();
   require(submap_keyframes >= 1, "submap_keyframes", static_cast<double>(submap_keyframes), ">= 1");
-  require(min_window_translation >= 0.0 && min_window_translation <= max_window_translation &&
-              std::isfinite(max_window_translation),
-          "min_window_translation", min_window_translation, "0 <= min <= max, finite");
-  require(min_window_rotation >= 0.0 && min_window_rotation <= max_window_rotation &&
-              std::isfinite(max_window_rotation),
-          "min_window_rotation", min_window_rotation, "0 <= min <= max, finite");
+  window.validate("loop closure");
   require(search_sigma_translation > 0.0, "search_sigma_translation", search_sigma_translation, "> 0");
   require(search_sigma_rotation > 0.0, "search_sigma_rotation", search_sigma_rotation, "> 0");
   require(submap_cache >= 1, "submap_cache", static_cast<double>(submap_cache), ">= 1");
@@ -158,9 +154,7 @@ bool LoopClosureDetector::search(const std::vector<Keyframe>& keyframes, std::si
   const std::size_t anchor = anchorOf(from, to);
   std::size_t first = 0, last = 0;
   const CorrelativeScanMatcher& matcher = submap(keyframes, anchor, to, first, last);
-  const SearchWindow window =
-      searchWindow(accumulated, config_.sigma_count, config_.min_window_translation, config_.max_window_translation,
-                   config_.min_window_rotation, config_.max_window_rotation);
+  const SearchWindow window = searchWindow(accumulated, config_.sigma_count, config_.window);
   const CorrelativeMatch found =
       matcher.match(keyframes[to].points, between(keyframes[anchor].pose, keyframes[to].pose), window);
   if (!found.converged) {

@@ -10,16 +10,18 @@
 namespace polarscan {
 namespace slam {
 
+void WindowBounds::validate(const char* stage) const {
+  if (!(min_translation >= 0.0 && min_translation <= max_translation) || !std::isfinite(max_translation))
+    throwOutOfRange(stage, "min_window_translation", min_translation, "0 <= min <= max, finite");
+  if (!(min_rotation >= 0.0 && min_rotation <= max_rotation) || !std::isfinite(max_rotation))
+    throwOutOfRange(stage, "min_window_rotation", min_rotation, "0 <= min <= max, finite");
+}
+
 void WideBasinConfig::validate() const {
   matcher.validate();
   if (keyframes < 1) throwOutOfRange("wide basin", "keyframes", static_cast<double>(keyframes), ">= 1");
   if (!(sigma_count >= 0.0)) throwOutOfRange("wide basin", "sigma_count", sigma_count, ">= 0");
-  if (!(min_window_translation >= 0.0 && min_window_translation <= max_window_translation) ||
-      !std::isfinite(max_window_translation))
-    throwOutOfRange("wide basin", "min_window_translation", min_window_translation, "0 <= min <= max, finite");
-  if (!(min_window_rotation >= 0.0 && min_window_rotation <= max_window_rotation) ||
-      !std::isfinite(max_window_rotation))
-    throwOutOfRange("wide basin", "min_window_rotation", min_window_rotation, "0 <= min <= max, finite");
+  window.validate("wide basin");
   if (!(agreement_translation >= 0.0))
     throwOutOfRange("wide basin", "agreement_translation", agreement_translation, ">= 0");
   if (!(agreement_rotation >= 0.0)) throwOutOfRange("wide basin", "agreement_rotation", agreement_rotation, ">= 0");
@@ -39,15 +41,14 @@ CorrelativeMatcherConfig WideBasinConfig::defaultMatcher() {
   return m;
 }
 
-SearchWindow searchWindow(const Eigen::Matrix3d& covariance, double sigma_count, double min_translation,
-                          double max_translation, double min_rotation, double max_rotation) {
+SearchWindow searchWindow(const Eigen::Matrix3d& covariance, double sigma_count, const WindowBounds& bounds) {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(covariance.topLeftCorner<2, 2>());
   const double st = std::sqrt(std::max(0.0, eig.eigenvalues().maxCoeff()));
   const double sr = std::sqrt(std::max(0.0, covariance(2, 2)));
   const auto clamp = [](double v, double lo, double hi) { return std::isfinite(v) ? std::clamp(v, lo, hi) : hi; };
   SearchWindow w;
-  w.x = w.y = clamp(sigma_count * st, min_translation, max_translation);
-  w.theta = clamp(sigma_count * sr, min_rotation, max_rotation);
+  w.x = w.y = clamp(sigma_count * st, bounds.min_translation, bounds.max_translation);
+  w.theta = clamp(sigma_count * sr, bounds.min_rotation, bounds.max_rotation);
   return w;
 }
 

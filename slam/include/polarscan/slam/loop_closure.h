@@ -47,13 +47,9 @@ struct LoopClosureConfig {
   CorrelativeMatcherConfig correlative = defaultCorrelative();
   /** \brief Keyframes of a candidate's submap, centred on it [keyframes]; default 10; range >= 1. */
   std::size_t submap_keyframes = 10;
-  /** \brief Half-width of the search window in translation: sigma_count times the accumulated uncertainty,
-    * within these bounds [m]; defaults 7 and 15; range 0 <= min <= max. */
-  double min_window_translation = 7.0;
-  double max_window_translation = 15.0;
-  /** \brief The same in rotation [rad]; defaults 30 deg and 60 deg. */
-  double min_window_rotation = 30.0 * M_PI / 180.0;
-  double max_window_rotation = 60.0 * M_PI / 180.0;
+  /** \brief Half-widths of the search window, sigma_count times the accumulated uncertainty, within these
+    * bounds: translation 7 to 15 m, rotation 30 to 60 deg. */
+  WindowBounds window{7.0, 15.0, 30.0 * M_PI / 180.0, 60.0 * M_PI / 180.0};
   /** \brief Standard deviations of the branch and bound's pose, which PSM must stay near (the Mahalanobis
     * gate) [m], [rad]; defaults 0.1 and 2 deg (a few cells and angular steps); range > 0. */
   double search_sigma_translation = 0.1;

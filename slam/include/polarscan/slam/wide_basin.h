@@ -11,6 +11,17 @@
 namespace polarscan {
 namespace slam {
 
+/** \brief Bounds of a search window's half-widths (the wide basin's, a loop closure search's). */
+struct WindowBounds {
+  double min_translation = 0.0;  ///< [m]; range 0 <= min <= max, finite
+  double max_translation = 1.0;  ///< [m]
+  double min_rotation = 0.0;     ///< [rad]; range 0 <= min <= max, finite
+  double max_rotation = 1.0;     ///< [rad]
+
+  /** \brief Throws std::invalid_argument "<stage> min_window_translation = ..." for bounds out of range. */
+  void validate(const char* stage) const;
+};
+
 /** \brief Parameters of the odometry's wide-basin stage: a correlative search (Olson 2009) of each scan
   * against a grid of the last keyframes, around the motion prior, in a window sized by the prior's
   * uncertainty; PSM then starts from its pose (Hess et al. 2016, Section IV: scan-to-submap matching). */
@@ -25,14 +36,10 @@ struct WideBasinConfig {
   /** \brief Half-width of the window in standard deviations of the prior's uncertainty since the previous
     * scan [sigma]; default 3; range >= 0. */
   double sigma_count = 3.0;
-  /** \brief Bounds of the window's half-width in translation [m]; defaults 0.3 and 1.0; range
-    * 0 <= min <= max. The minimum covers odometry worse than its noise model. */
-  double min_window_translation = 0.3;
-  double max_window_translation = 1.0;
-  /** \brief The same in rotation [rad]; defaults 10 deg and 45 deg (wheel odometry that turns 30 deg wrong
-    * in a keyframe step: the Radish csail log). */
-  double min_window_rotation = 10.0 * M_PI / 180.0;
-  double max_window_rotation = 45.0 * M_PI / 180.0;
+  /** \brief Bounds of the window's half-width: translation 0.3 to 1.0 m (the minimum covers odometry worse
+    * than its noise model), rotation 10 to 45 deg (wheel odometry that turns 30 deg wrong in a keyframe step:
+    * the Radish csail log). */
+  WindowBounds window{0.3, 1.0, 10.0 * M_PI / 180.0, 45.0 * M_PI / 180.0};
   /** \brief A match within agreement_translation [m] and agreement_rotation [rad] of the wide basin's pose,
     * whose score beats the score of the motion prior by more than vote_margin [fraction], has the map's vote:
     * the odometry and constant velocity do not outvote it (OdometryConfig::match_outlier_gate). Where the prior
@@ -61,9 +68,8 @@ struct WideBasinConfig {
   static CorrelativeMatcherConfig defaultMatcher();
 };
 
-/** \brief The half-widths `sigma_count` standard deviations of `covariance` span, clamped to the bounds. */
-SearchWindow searchWindow(const Eigen::Matrix3d& covariance, double sigma_count, double min_translation,
-                          double max_translation, double min_rotation, double max_rotation);
+/** \brief The half-widths `sigma_count` standard deviations of `covariance` span, clamped to `bounds`. */
+SearchWindow searchWindow(const Eigen::Matrix3d& covariance, double sigma_count, const WindowBounds& bounds);
 
 }  // namespace slam
 }  // namespace polarscan
