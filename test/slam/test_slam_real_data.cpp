@@ -77,8 +77,8 @@ TEST(SlamRealData, WholeMitCsailLogOnAllRelations) {
   const Trajectory trajectory = runOn(log, true, false, lms200Interlaced());
   const RelationEvaluation slam = evaluateRelations(trajectory, relations);
   ASSERT_EQ(slam.errors.size(), 1172u);
-  // Measured (docs/slam.md): PSM odometry 14 cm / 0.45 deg (its drift on the 128 long relations; 26 cm / 0.94 deg
-  // before the noise models were scaled online), SLAM 2.6 cm / 0.33 deg. The loops must close: SLAM under a
+  // Measured (docs/slam.md): PSM odometry 21 cm / 0.77 deg (its drift on the 128 long relations; 26 cm / 0.94 deg
+  // before the noise models were scaled online), SLAM 2.6 cm / 0.32 deg. The loops must close: SLAM under a
   // quarter of the odometry's error.
   EXPECT_LT(slam.statistics.mean_translation, 0.25 * psm.statistics.mean_translation);
   EXPECT_LT(slam.statistics.mean_translation, 0.03);
