@@ -62,6 +62,35 @@ TEST(KeyframeOdometry, MatchContradictedByOdometryAndConstantVelocityIsOutvoted)
   EXPECT_GT(error(trusting), 1.5) << "without the vote the frozen matches stop the trajectory";
 }
 
+TEST(KeyframeOdometry, WithoutOdometryATurnBeyondEveryWindowIsFoundByTheLostTrackWindow) {
+  // No odometry: the scanner stands still, turns 0.8 rad (46 deg) on the spot in one step, then stands again.
+  // Constant velocity and standing still both predict no motion for the turn, and 46 deg is beyond PSM's
+  // motion bound (20 deg) and the wide basin's widest window (45 deg): only the lost-track search finds it.
+  const simulation::Scene scene = test::loopRoom();
+  const auto sensor = simulation::RangeSensor::fromModel(SensorModel::kSickLms200_181, 0.01);
+  std::mt19937 rng(5);
+  std::vector<ScanFrame> frames;
+  std::vector<Pose2> truth;
+  for (std::size_t i = 0; i < 6; ++i) {
+    const Pose2 p(-5.0, -3.25, i < 3 ? 0.0 : 0.8);
+    ScanFrame f;
+    f.timestamp = 0.1 * static_cast<double>(i);
+    f.scan = simulation::castScan(scene, {p.x(), p.y(), p.z()}, sensor, &rng);
+    frames.push_back(f);
+    truth.push_back(p);
+  }
+  const auto finalHeadingError = [&](double lost_window_rotation) {
+    OdometryConfig config;
+    config.wide_basin.lost_window_rotation = lost_window_rotation;
+    KeyframeOdometry odometry(config);
+    odometry.setOrigin(truth.front());
+    for (const ScanFrame& f : frames) odometry.add(f);
+    return std::abs(wrapAngle(odometry.trajectory().back().z() - truth.back().z()));
+  };
+  EXPECT_LT(finalHeadingError(OdometryConfig().wide_basin.lost_window_rotation), 1.0 * M_PI / 180.0);
+  EXPECT_GT(finalHeadingError(1.0 * M_PI / 180.0), 20.0 * M_PI / 180.0) << "a narrow lost-track window misses it";
+}
+
 TEST(KeyframeOdometry, MatchContradictingOnlyAStalledOdometryStands) {
   // The odometry repeats scan 10's pose for five scans, then catches up: the matches agree with constant
   // velocity, so they stand.
