@@ -53,7 +53,7 @@ struct WideBasinConfig {
     * odometry's scaled noise) stands only where its score on the map beats the odometry pose's by more than
     * this; otherwise the odometry stands (a match 6 deg off on a straight corridor, 77 deg off in a turn: the
     * Radish infinite-corridor and fhw logs) [fraction]; default 0.05; range >= 0; inf: the odometry always
-    * wins a dispute (0.03 to 0.05 leave MIT CSAIL within 0.03 cm, 0.1 costs it 0.09 cm). */
+    * wins a dispute (0.03 and 0.05 leave MIT CSAIL at 2.62 cm, 0.1 costs it 0.03 cm, 0.2 0.24 cm). */
   double dispute_margin = 0.05;
   /** \brief A scan without odometry whose match failed from every prior is searched once more around standing
     * still, over +-lost_window_translation [m] and +-lost_window_rotation [rad], before the prior stands (the
