@@ -158,11 +158,11 @@ void printSummary(const slam::ScanLog& log, const slam::Slam& slam, double total
   if (log.saturation) std::printf("saturation   %s\n", io::describe(*log.saturation).c_str());
   if (closures) {
     const slam::LoopClosureStats& s = slam.closureStats();
-    std::printf("closures     %zu accepted of %zu candidates, %zu searched by branch and bound (rejected: %zu score, "
-                "%zu not converged, %zu residual, %zu overlap, %zu covariance, %zu inconsistent; %zu matches; "
-                "%zu refined)\n",
-                s.accepted, s.candidates, s.searches, s.score, s.not_converged, s.residual, s.overlap, s.covariance,
-                s.inconsistent, s.matches, s.refined);
+    std::printf("closures     %zu accepted of %zu candidates (%zu placed through a confirmed closure), %zu searched by "
+                "branch and bound (rejected: %zu score, %zu not converged, %zu residual, %zu overlap, %zu covariance, "
+                "%zu inconsistent; %zu matches; %zu refined)\n",
+                s.accepted, s.candidates, s.shortcuts, s.searches, s.score, s.not_converged, s.residual, s.overlap,
+                s.covariance, s.inconsistent, s.matches, s.refined);
     std::printf("optimised    %zu times\n", slam.optimizations());
   }
   std::printf("time         %.3f s total: matching %.3f s (%.0f scans/s), loop search %.3f s, optimisation %.3f s\n",

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <queue>
 #include <stdexcept>
 
 #include <Eigen/Eigenvalues>
@@ -33,9 +34,11 @@ void LoopClosureConfig::validate() const {
   correlative.validate();
   require(submap_keyframes >= 1, "submap_keyframes", static_cast<double>(submap_keyframes), ">= 1");
   window.validate("loop closure");
+  shortcut_window.validate("loop closure shortcut");
   require(search_sigma_translation > 0.0, "search_sigma_translation", search_sigma_translation, "> 0");
   require(search_sigma_rotation > 0.0, "search_sigma_rotation", search_sigma_rotation, "> 0");
   require(submap_cache >= 1, "submap_cache", static_cast<double>(submap_cache), ">= 1");
+  require(confirm_residual > 0.0, "confirm_residual", confirm_residual, "> 0");
   require(max_mean_residual > 0.0, "max_mean_residual", max_mean_residual, "> 0");
   require(min_overlap >= 0.0 && min_overlap <= 1.0, "min_overlap", min_overlap, "0 to 1");
   require(max_sigma_translation > 0.0, "max_sigma_translation", max_sigma_translation, "> 0");
@@ -58,40 +61,79 @@ CorrelativeMatcherConfig LoopClosureConfig::defaultCorrelative() {
 LoopClosureDetector::LoopClosureDetector(const LoopClosureConfig& config)
     : config_((config.validate(), config)), matcher_(config.matcher), local_map_(config.local_map) {}
 
-std::vector<std::pair<std::size_t, Eigen::Matrix3d>> LoopClosureDetector::candidates(
+std::vector<LoopClosureDetector::Candidate> LoopClosureDetector::candidates(
     const std::vector<Keyframe>& keyframes, const std::vector<PoseConstraint>& odometry) const {
-  std::vector<std::pair<std::size_t, Eigen::Matrix3d>> found;
+  std::vector<Candidate> found;
   if (keyframes.size() <= config_.min_keyframe_gap) return found;
   const std::size_t k = keyframes.size() - 1;
-  struct Candidate {
-    std::size_t index;
-    double distance;
-    Eigen::Matrix3d covariance;
-  };
-  std::vector<Candidate> near;
-  // The relative pose k in j and its covariance, composed backwards along the odometry constraints.
-  Pose2 relative = Pose2::Zero();
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  // The relative pose of k in each j and its covariance, composed backwards along the odometry constraints.
+  std::vector<Pose2> relative(k + 1, Pose2::Zero());
+  std::vector<Eigen::Matrix3d> covariance(k + 1, Eigen::Matrix3d::Zero());
   for (std::size_t j = k; j-- > 0;) {
     const PoseConstraint& c = odometry[j];
-    covariance = composeCovariance(c.relative, c.covariance, relative, covariance);
-    relative = compose(c.relative, relative);
+    covariance[j] = composeCovariance(c.relative, c.covariance, relative[j + 1], covariance[j + 1]);
+    relative[j] = compose(c.relative, relative[j + 1]);
+  }
+  // Shorter through confirmed closures: the smallest uncertainty of k in j along the paths of odometry and
+  // confirmed closure edges, searched outwards from k (Dijkstra by the largest translation sigma) as far as
+  // it stays within guess_search_sigma.
+  std::vector<bool> shortcut(k + 1, false);
+  std::vector<Eigen::Matrix3d> through = covariance;
+  if (!confirmed_.empty()) {
+    struct Reached {
+      double sigma;
+      std::size_t node;
+      Pose2 relative;  // k in node
+      Eigen::Matrix3d covariance;
+      bool operator<(const Reached& other) const { return sigma > other.sigma; }  // smallest first
+    };
+    std::vector<bool> settled(k + 1, false);
+    std::priority_queue<Reached> open;
+    open.push({0.0, k, Pose2::Zero(), Eigen::Matrix3d::Zero()});
+    const auto step = [&](const Reached& r, std::size_t node, const Pose2& edge, const Eigen::Matrix3d& edge_cov,
+                          bool forward) {  // edge: r.node in node (forward) or node in r.node
+      if (node > k || settled[node]) return;
+      const Pose2 hop = forward ? edge : inversePlanarPose(edge);
+      const Eigen::Matrix3d hop_cov = forward ? edge_cov : inverseCovariance(edge, edge_cov);
+      const Eigen::Matrix3d c = composeCovariance(hop, hop_cov, r.relative, r.covariance);
+      const double sigma = largestTranslationSigma(c);
+      if (sigma <= config_.guess_search_sigma) open.push({sigma, node, compose(hop, r.relative), c});
+    };
+    while (!open.empty()) {
+      const Reached r = open.top();
+      open.pop();
+      if (settled[r.node]) continue;
+      settled[r.node] = true;
+      if (r.node < k && largestTranslationSigma(r.covariance) < largestTranslationSigma(covariance[r.node])) {
+        through[r.node] = r.covariance;
+        shortcut[r.node] = true;
+      }
+      if (r.node > 0) step(r, r.node - 1, odometry[r.node - 1].relative, odometry[r.node - 1].covariance, true);
+      if (r.node < k) step(r, r.node + 1, odometry[r.node].relative, odometry[r.node].covariance, false);
+      const auto links = confirmed_.find(r.node);
+      if (links == confirmed_.end()) continue;
+      for (const PoseConstraint& c : links->second)
+        if (c.to == r.node)
+          step(r, c.from, c.relative, c.covariance, true);
+        else
+          step(r, c.to, c.relative, c.covariance, false);
+    }
+  }
+  std::vector<std::pair<Candidate, double>> near;  // with the distance
+  for (std::size_t j = k; j-- > 0;) {
     if (k - j < config_.min_keyframe_gap) continue;
-    const double sigma = largestTranslationSigma(covariance);
+    const double sigma = largestTranslationSigma(covariance[j]);
     const double radius = std::min(config_.search_radius + config_.sigma_count * sigma, config_.max_search_radius);
     const double distance = between(keyframes[j].pose, keyframes[k].pose).head<2>().norm();
-    if (distance <= radius) near.push_back({j, distance, covariance});
+    if (distance <= radius) near.push_back({{j, covariance[j], shortcut[j], through[j]}, distance});
   }
-  std::stable_sort(near.begin(), near.end(), [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
-  std::vector<std::size_t> chosen;
-  for (const Candidate& c : near) {
+  std::stable_sort(near.begin(), near.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  for (const auto& c : near) {
     if (found.size() >= config_.max_candidates) break;
-    const bool crowded = std::any_of(chosen.begin(), chosen.end(), [&](std::size_t j) {
-      return (j > c.index ? j - c.index : c.index - j) < config_.candidate_spacing;
+    const bool crowded = std::any_of(found.begin(), found.end(), [&](const Candidate& f) {
+      return (f.index > c.first.index ? f.index - c.first.index : c.first.index - f.index) < config_.candidate_spacing;
     });
-    if (crowded) continue;
-    chosen.push_back(c.index);
-    found.emplace_back(c.index, c.covariance);
+    if (!crowded) found.push_back(c.first);
   }
   return found;
 }
@@ -143,18 +185,33 @@ std::size_t LoopClosureDetector::anchorOf(std::size_t from, std::size_t to) cons
   return std::min((from + stride / 2) / stride * stride, to - config_.min_keyframe_gap);
 }
 
-bool LoopClosureDetector::search(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to,
-                                 const Eigen::Matrix3d& accumulated, LoopClosure& closure) {
+bool LoopClosureDetector::search(const std::vector<Keyframe>& keyframes, const Candidate& candidate, std::size_t to,
+                                 std::vector<std::size_t>& anchors, LoopClosure& closure) {
+  const std::size_t from = candidate.index;
+  const Eigen::Matrix3d& accumulated = candidate.covariance;
   const Pose2 guess = between(keyframes[from].pose, keyframes[to].pose);
+  const bool uncertain = largestTranslationSigma(accumulated) > config_.guess_search_sigma && !keyframes[to].points.empty();
+  const std::size_t anchor = anchorOf(from, to);
+  const bool searched = std::find(anchors.begin(), anchors.end(), anchor) != anchors.end();
+  if (!candidate.shortcut && uncertain && searched) return false;  // another candidate searched its submap
   ++stats_.candidates;
-  if (largestTranslationSigma(accumulated) <= config_.guess_search_sigma || keyframes[to].points.empty())
+  // Placed through a confirmed closure: PSM from the graph's guess; where that fails and the odometry alone
+  // would have searched, branch and bound over the (smaller) window of the closures' uncertainty.
+  if (candidate.shortcut) {
+    ++stats_.shortcuts;
+    if (verify(keyframes, from, to, guess, candidate.through, closure)) return true;
+    if (!uncertain || searched) return false;
+  } else if (!uncertain) {
     return verify(keyframes, from, to, guess, accumulated, closure);
+  }
   // Metres of drift: the best pose in the submap around `from` over a window of the uncertainty.
   ++stats_.searches;
-  const std::size_t anchor = anchorOf(from, to);
+  anchors.push_back(anchor);
   std::size_t first = 0, last = 0;
   const CorrelativeScanMatcher& matcher = submap(keyframes, anchor, to, first, last);
-  const SearchWindow window = searchWindow(accumulated, config_.sigma_count, config_.window);
+  const SearchWindow window = candidate.shortcut
+                                  ? searchWindow(candidate.through, config_.sigma_count, config_.shortcut_window)
+                                  : searchWindow(accumulated, config_.sigma_count, config_.window);
   const CorrelativeMatch found =
       matcher.match(keyframes[to].points, between(keyframes[anchor].pose, keyframes[to].pose), window);
   if (!found.converged) {
@@ -213,21 +270,21 @@ bool LoopClosureDetector::verify(const std::vector<Keyframe>& keyframes, std::si
   return true;
 }
 
+void LoopClosureDetector::confirm(const PoseConstraint& closure) {
+  if (closure.to - closure.from < config_.submap_keyframes) return;  // the same pass: no loop
+  confirmed_[closure.from].push_back(closure);
+  confirmed_[closure.to].push_back(closure);
+}
+
 std::vector<LoopClosure> LoopClosureDetector::detect(const std::vector<Keyframe>& keyframes,
                                                      const std::vector<PoseConstraint>& odometry) {
   std::vector<LoopClosure> closures;
   if (keyframes.empty()) return closures;
   const std::size_t k = keyframes.size() - 1;
   std::vector<std::size_t> anchors;  // submaps searched by branch and bound for this keyframe, each once
-  for (const auto& candidate : candidates(keyframes, odometry)) {
-    if (largestTranslationSigma(candidate.second) > config_.guess_search_sigma) {
-      const std::size_t anchor = anchorOf(candidate.first, k);
-      if (std::find(anchors.begin(), anchors.end(), anchor) != anchors.end()) continue;
-      anchors.push_back(anchor);
-    }
+  for (const Candidate& candidate : candidates(keyframes, odometry)) {
     LoopClosure closure;
-    if (search(keyframes, candidate.first, k, candidate.second, closure))
-      closures.push_back(closure);
+    if (search(keyframes, candidate, k, anchors, closure)) closures.push_back(closure);
   }
   return closures;
 }

@@ -54,6 +54,10 @@ void Slam::optimize() {
   if (summary.usable) {
     odometry_.setKeyframePoses(graph_.poses());
     detector_.posesChanged();
+    // The closures since the last optimisation that the optimised graph agrees with.
+    for (; unchecked_ < closures_.size(); ++unchecked_)
+      if (graph_.whitenedResidual(closures_[unchecked_].constraint) <= config_.loop_closure.confirm_residual)
+        detector_.confirm(closures_[unchecked_].constraint);
   }
   pending_ = 0;
   ++optimizations_;

@@ -57,6 +57,16 @@ struct LoopClosureConfig {
   /** \brief Submap grids kept between keyframes (rebuilt after an optimisation) [submaps]; default 64; range
     * >= 1. */
   std::size_t submap_cache = 64;
+  /** \brief The uncertainty of a candidate is the smallest along the paths of odometry and confirmed closures
+    * between it and the new keyframe (a confirmed closure spans at least submap_keyframes, a loop and not
+    * the same pass, and the optimised graph kept it within this whitened residual): after a loop has closed, the next keyframes verify such candidates from the graph's
+    * guess instead of searching them by branch and bound again, and search no farther than that uncertainty
+    * [sigma]; default 3.37 (chi^2 11.34, p = 0.01 with 3 dof); range > 0. */
+  double confirm_residual = 3.37;
+  /** \brief Bounds of the search window of a candidate placed through confirmed closures, where PSM from the
+    * guess failed: translation 0.5 to 7 m, rotation 5 to 30 deg (sigma_count times that path's uncertainty;
+    * the minimum covers closures more certain than they are, the maximum is `window`'s minimum). */
+  WindowBounds shortcut_window{2.0, 7.0, 15.0 * M_PI / 180.0, 30.0 * M_PI / 180.0};
   /** \brief Gate: largest mean range residual of the match [m]; default 0.05; range > 0. */
   double max_mean_residual = 0.05;
   /** \brief Gate: fewest bearings used, as a share of the valid bearings of the sparser scan
@@ -108,13 +118,14 @@ struct LoopClosureStats {
   std::size_t inconsistent = 0;  ///< rejected by max_mahalanobis
   std::size_t matches = 0;     ///< PSM runs
   std::size_t refined = 0;     ///< accepted closures refined against a local map
+  std::size_t shortcuts = 0;   ///< candidates whose uncertainty came through a confirmed closure
 };
 
 /** \brief Loop closure detection and verification for the newest keyframe.
   *
   * Candidates: earlier keyframes whose estimated position lies within search_radius + sigma_count sigma of
   * it, sigma from the covariance accumulated along the odometry constraints between the two (first-order
-  * propagation). The nearest max_candidates, candidate_spacing apart, are verified: the scan is matched
+  * propagation), or through a confirmed closure near it where that is smaller. The nearest max_candidates, candidate_spacing apart, are verified: the scan is matched
   * against the candidate's from the estimated relative pose; where sigma exceeds guess_search_sigma, the
   * scan is first searched by branch and bound over the submap around the candidate (a window of at least
   * +-7 m / +-30 deg) and matched from the best pose against the submap's keyframe nearest to it. A match
@@ -129,20 +140,31 @@ class LoopClosureDetector {
   /** \brief Searches closures of the last of `keyframes`; `odometry` holds constraint k -> k + 1 at index k. */
   std::vector<LoopClosure> detect(const std::vector<Keyframe>& keyframes, const std::vector<PoseConstraint>& odometry);
 
-  /** \brief The candidates of the last keyframe with the accumulated covariance of each (no matching). */
-  std::vector<std::pair<std::size_t, Eigen::Matrix3d>> candidates(const std::vector<Keyframe>& keyframes,
-                                                                   const std::vector<PoseConstraint>& odometry) const;
+  /** \brief A candidate: the earlier keyframe and the covariance of the new one relative to it along the
+    * odometry, and where a path through confirmed closures is shorter, that path's covariance. */
+  struct Candidate {
+    std::size_t index = 0;
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  ///< along the odometry [m^2, rad^2]
+    bool shortcut = false;  ///< a path through confirmed closures is more certain
+    Eigen::Matrix3d through = Eigen::Matrix3d::Zero();     ///< its covariance [m^2, rad^2]
+  };
+  /** \brief The candidates of the last keyframe (no matching). */
+  std::vector<Candidate> candidates(const std::vector<Keyframe>& keyframes,
+                                    const std::vector<PoseConstraint>& odometry) const;
 
   const LoopClosureStats& stats() const { return stats_; }
   /** \brief The keyframe poses changed (an optimisation): the cached submap grids are rebuilt when next used. */
   void posesChanged() { ++epoch_; }
+  /** \brief A closure the optimisation kept: a path for the uncertainty of later candidates (confirm_residual). */
+  void confirm(const PoseConstraint& closure);
   const LoopClosureConfig& getConfig() const { return config_; }
 
  private:
-  /** \brief Searches candidate `from` for keyframe `to` (branch and bound where the guess is uncertain) and
-    * verifies the result; true with `closure` set when accepted. */
-  bool search(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to,
-              const Eigen::Matrix3d& accumulated, LoopClosure& closure);
+  /** \brief Searches `candidate` for keyframe `to` (branch and bound where the guess is uncertain, once per
+    * submap in `anchors`; first from the guess where a confirmed closure places it) and verifies the result;
+    * true with `closure` set when accepted. */
+  bool search(const std::vector<Keyframe>& keyframes, const Candidate& candidate, std::size_t to,
+              std::vector<std::size_t>& anchors, LoopClosure& closure);
   /** \brief PSM from `guess` (keyframe `to` in `from`'s frame, of covariance `guess_covariance`), the gates
     * and the refinement. */
   bool verify(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to, const Pose2& guess,
@@ -168,6 +190,8 @@ class LoopClosureDetector {
     std::shared_ptr<CorrelativeScanMatcher> matcher;
   };
   std::map<std::size_t, CachedSubmap> submaps_;
+  /** \brief The confirmed closures by each of their keyframes. */
+  std::map<std::size_t, std::vector<PoseConstraint>> confirmed_;
   std::size_t epoch_ = 0;
   std::size_t uses_ = 0;
 };

@@ -34,5 +34,13 @@ inline Eigen::Matrix3d composeCovariance(const Pose2& a, const Eigen::Matrix3d& 
   return ja * cov_a * ja.transpose() + jb * cov_b * jb.transpose();
 }
 
+/** \brief The covariance of the inverse of `a` (frame A seen from B) from that of `a` (first order). */
+inline Eigen::Matrix3d inverseCovariance(const Pose2& a, const Eigen::Matrix3d& cov_a) {
+  const double c = std::cos(a.z()), s = std::sin(a.z());
+  Eigen::Matrix3d j;
+  j << -c, -s, s * a.x() - c * a.y(), s, -c, c * a.x() + s * a.y(), 0.0, 0.0, -1.0;
+  return j * cov_a * j.transpose();
+}
+
 }  // namespace slam
 }  // namespace polarscan

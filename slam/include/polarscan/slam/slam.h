@@ -80,6 +80,8 @@ class Slam {
   LoopClosureDetector detector_;
   PoseGraph graph_;
   std::vector<LoopClosure> closures_;
+  /** \brief closures_ before this index were checked against an optimised graph (LoopClosureDetector::confirm). */
+  std::size_t unchecked_ = 0;
   SlamTiming timing_;
   std::size_t pending_ = 0;
   std::size_t optimizations_ = 0;
