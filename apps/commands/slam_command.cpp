@@ -160,9 +160,9 @@ void printSummary(const slam::ScanLog& log, const slam::Slam& slam, double total
     const slam::LoopClosureStats& s = slam.closureStats();
     std::printf("closures     %zu accepted of %zu candidates (%zu placed through a confirmed closure), %zu searched by "
                 "branch and bound (rejected: %zu score, %zu not converged, %zu residual, %zu overlap, %zu covariance, "
-                "%zu inconsistent; %zu matches; %zu refined)\n",
+                "%zu inconsistent; %zu matches; %zu refined, %zu verified by the local map where PSM failed)\n",
                 s.accepted, s.candidates, s.shortcuts, s.searches, s.score, s.not_converged, s.residual, s.overlap,
-                s.covariance, s.inconsistent, s.matches, s.refined);
+                s.covariance, s.inconsistent, s.matches, s.refined, s.by_map);
     std::printf("optimised    %zu times\n", slam.optimizations());
   }
   std::printf("time         %.3f s total: matching %.3f s (%.0f scans/s), loop search %.3f s, optimisation %.3f s\n",

@@ -199,10 +199,10 @@ bool LoopClosureDetector::search(const std::vector<Keyframe>& keyframes, const C
   // would have searched, branch and bound over the (smaller) window of the closures' uncertainty.
   if (candidate.shortcut) {
     ++stats_.shortcuts;
-    if (verify(keyframes, from, to, guess, candidate.through, closure)) return true;
+    if (verify(keyframes, from, to, guess, candidate.through, false, closure)) return true;
     if (!uncertain || searched) return false;
   } else if (!uncertain) {
-    return verify(keyframes, from, to, guess, accumulated, closure);
+    return verify(keyframes, from, to, guess, accumulated, false, closure);
   }
   // Metres of drift: the best pose in the submap around `from` over a window of the uncertainty.
   ++stats_.searches;
@@ -231,11 +231,12 @@ bool LoopClosureDetector::search(const std::vector<Keyframe>& keyframes, const C
   const Pose2 start = compose(between(keyframes[nearest].pose, keyframes[anchor].pose), found.pose);
   const double t = config_.search_sigma_translation, r = config_.search_sigma_rotation;
   closure.score = found.score;
-  return verify(keyframes, nearest, to, start, Eigen::Vector3d(t * t, t * t, r * r).asDiagonal(), closure);
+  return verify(keyframes, nearest, to, start, Eigen::Vector3d(t * t, t * t, r * r).asDiagonal(), true, closure);
 }
 
 bool LoopClosureDetector::verify(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to,
-                                 const Pose2& guess, const Eigen::Matrix3d& guess_covariance, LoopClosure& closure) {
+                                 const Pose2& guess, const Eigen::Matrix3d& guess_covariance, bool searched,
+                                 LoopClosure& closure) {
   const Keyframe& reference = keyframes[from];
   const Keyframe& current = keyframes[to];
   matcher_.setReference(reference.scan);
@@ -246,9 +247,18 @@ bool LoopClosureDetector::verify(const std::vector<Keyframe>& keyframes, std::si
   };
   ScanMatch m = matcher_.match(current.scan, guess);
   ++stats_.matches;
-  if (!m.converged) return reject(stats_.not_converged);
-  if (!(m.mean_residual <= config_.max_mean_residual)) return reject(stats_.residual);
-  if (static_cast<double>(m.used_bearings) < config_.min_overlap * valid) return reject(stats_.overlap);
+  // Where PSM against the one keyframe failed from a pose that branch and bound found on the submap, the
+  // point-to-line refinement against the local map from that pose verifies it (a crowd or a partial view
+  // that leaves the single keyframe too little to match).
+  bool by_map = false;
+  if (!m.converged && searched && config_.verify_by_map && config_.refinement_keyframes > 0 &&
+      !current.points.empty()) {
+    m.pose = guess;
+    by_map = refine(keyframes, from, to, guess, m);
+  }
+  if (!m.converged && !by_map) return reject(stats_.not_converged);
+  if (!by_map && !(m.mean_residual <= config_.max_mean_residual)) return reject(stats_.residual);
+  if (!by_map && static_cast<double>(m.used_bearings) < config_.min_overlap * valid) return reject(stats_.overlap);
   if (largestTranslationSigma(m.covariance) > config_.max_sigma_translation) return reject(stats_.covariance);
   const double t = config_.min_sigma_translation, r = config_.min_sigma_rotation;
   const auto floored = [&](const Eigen::Matrix3d& c) -> Eigen::Matrix3d {
@@ -259,7 +269,9 @@ bool LoopClosureDetector::verify(const std::vector<Keyframe>& keyframes, std::si
   e.z() = wrapAngle(e.z());
   const double d2 = e.dot((guess_covariance + match_covariance).ldlt().solve(e));
   if (!(d2 <= config_.max_mahalanobis)) return reject(stats_.inconsistent);
-  if (config_.refinement_keyframes > 0 && !current.points.empty() && refine(keyframes, from, to, guess, m)) {
+  if (by_map) {
+    ++stats_.by_map;
+  } else if (config_.refinement_keyframes > 0 && !current.points.empty() && refine(keyframes, from, to, guess, m)) {
     ++stats_.refined;
     match_covariance = floored(m.covariance);
   }

@@ -90,6 +90,12 @@ struct LoopClosureConfig {
   LocalMapConfig local_map;
   /** \brief The refinement of closures. */
   RefinementConfig refinement;
+  /** \brief Where PSM against the candidate's keyframe fails from the pose branch and bound found, accept the
+    * closure when the refinement against the local map (refinement_keyframes) from that pose converges: a
+    * crowd, or a view that one keyframe covers too little of, leaves PSM too few bearings, the map enough
+    * lines; default true (false: PSM must converge; Radish belgioioso 0.55 m ATE, acapulco 0.41 m, csail
+    * 0.16 m, against 0.10, 0.33 and 0.11 m with it). */
+  bool verify_by_map = true;
 
   /** \brief Throws std::invalid_argument naming the first parameter out of range. */
   void validate() const;
@@ -118,6 +124,7 @@ struct LoopClosureStats {
   std::size_t inconsistent = 0;  ///< rejected by max_mahalanobis
   std::size_t matches = 0;     ///< PSM runs
   std::size_t refined = 0;     ///< accepted closures refined against a local map
+  std::size_t by_map = 0;      ///< accepted by the refinement where PSM failed (verify_by_map)
   std::size_t shortcuts = 0;   ///< candidates whose uncertainty came through a confirmed closure
 };
 
@@ -166,9 +173,9 @@ class LoopClosureDetector {
   bool search(const std::vector<Keyframe>& keyframes, const Candidate& candidate, std::size_t to,
               std::vector<std::size_t>& anchors, LoopClosure& closure);
   /** \brief PSM from `guess` (keyframe `to` in `from`'s frame, of covariance `guess_covariance`), the gates
-    * and the refinement. */
+    * and the refinement; `searched`: the guess is branch and bound's (verify_by_map). */
   bool verify(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to, const Pose2& guess,
-              const Eigen::Matrix3d& guess_covariance, LoopClosure& closure);
+              const Eigen::Matrix3d& guess_covariance, bool searched, LoopClosure& closure);
   /** \brief The keyframe a submap around candidate `from` is anchored at: submaps start every half submap, so
     * that the candidates of consecutive keyframes share their grids. */
   std::size_t anchorOf(std::size_t from, std::size_t to) const;
