@@ -104,7 +104,7 @@ std::vector<LoopClosureDetector::Candidate> LoopClosureDetector::candidates(
       open.pop();
       if (settled[r.node]) continue;
       settled[r.node] = true;
-      if (r.node < k && largestTranslationSigma(r.covariance) < largestTranslationSigma(covariance[r.node])) {
+      if (r.node < k && r.sigma < largestTranslationSigma(covariance[r.node])) {
         through[r.node] = r.covariance;
         shortcut[r.node] = true;
       }
@@ -192,15 +192,15 @@ bool LoopClosureDetector::search(const std::vector<Keyframe>& keyframes, const C
   const Pose2 guess = between(keyframes[from].pose, keyframes[to].pose);
   const bool uncertain = largestTranslationSigma(accumulated) > config_.guess_search_sigma && !keyframes[to].points.empty();
   const std::size_t anchor = anchorOf(from, to);
-  const bool searched = std::find(anchors.begin(), anchors.end(), anchor) != anchors.end();
-  if (!candidate.shortcut && uncertain && searched) return false;  // another candidate searched its submap
+  const bool submap_searched = std::find(anchors.begin(), anchors.end(), anchor) != anchors.end();
+  if (!candidate.shortcut && uncertain && submap_searched) return false;  // another candidate searched it
   ++stats_.candidates;
   // Placed through a confirmed closure: PSM from the graph's guess; where that fails and the odometry alone
   // would have searched, branch and bound over the (smaller) window of the closures' uncertainty.
   if (candidate.shortcut) {
     ++stats_.shortcuts;
     if (verify(keyframes, from, to, guess, candidate.through, false, closure)) return true;
-    if (!uncertain || searched) return false;
+    if (!uncertain || submap_searched) return false;
   } else if (!uncertain) {
     return verify(keyframes, from, to, guess, accumulated, false, closure);
   }

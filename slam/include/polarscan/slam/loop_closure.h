@@ -57,14 +57,15 @@ struct LoopClosureConfig {
   /** \brief Submap grids kept between keyframes (rebuilt after an optimisation) [submaps]; default 64; range
     * >= 1. */
   std::size_t submap_cache = 64;
-  /** \brief The uncertainty of a candidate is the smallest along the paths of odometry and confirmed closures
-    * between it and the new keyframe (a confirmed closure spans at least submap_keyframes, a loop and not
-    * the same pass, and the optimised graph kept it within this whitened residual): after a loop has closed, the next keyframes verify such candidates from the graph's
-    * guess instead of searching them by branch and bound again, and search no farther than that uncertainty
-    * [sigma]; default 3.37 (chi^2 11.34, p = 0.01 with 3 dof); range > 0. */
+  /** \brief The uncertainty of a candidate is the smaller of the odometry's and the smallest along the paths of
+    * odometry and confirmed closures between it and the new keyframe. A closure is confirmed when it spans at
+    * least submap_keyframes (a loop, not the same pass) and the optimised graph kept it within this whitened
+    * residual. Such candidates are verified from the graph's guess first, and searched by branch and bound
+    * (over shortcut_window) only where that fails; their search radius stays the odometry's [sigma]; default
+    * 3.37 (chi^2 11.34, p = 0.01 with 3 dof); range > 0. */
   double confirm_residual = 3.37;
   /** \brief Bounds of the search window of a candidate placed through confirmed closures, where PSM from the
-    * guess failed: translation 0.5 to 7 m, rotation 5 to 30 deg (sigma_count times that path's uncertainty;
+    * guess failed: translation 2 to 7 m, rotation 15 to 30 deg (sigma_count times that path's uncertainty;
     * the minimum covers closures more certain than they are, the maximum is `window`'s minimum). */
   WindowBounds shortcut_window{2.0, 7.0, 15.0 * M_PI / 180.0, 30.0 * M_PI / 180.0};
   /** \brief Gate: largest mean range residual of the match [m]; default 0.05; range > 0. */
@@ -132,8 +133,9 @@ struct LoopClosureStats {
   *
   * Candidates: earlier keyframes whose estimated position lies within search_radius + sigma_count sigma of
   * it, sigma from the covariance accumulated along the odometry constraints between the two (first-order
-  * propagation), or through a confirmed closure near it where that is smaller. The nearest max_candidates, candidate_spacing apart, are verified: the scan is matched
-  * against the candidate's from the estimated relative pose; where sigma exceeds guess_search_sigma, the
+  * propagation), or through confirmed closures where that is smaller (confirm_residual). The nearest
+  * max_candidates, candidate_spacing apart, are verified: the scan is matched against the candidate's from
+  * the estimated relative pose; where sigma exceeds guess_search_sigma, the
   * scan is first searched by branch and bound over the submap around the candidate (a window of at least
   * +-7 m / +-30 deg) and matched from the best pose against the submap's keyframe nearest to it. A match
   * passes when it converged, its mean residual, overlap and covariance are within their gates and it agrees
