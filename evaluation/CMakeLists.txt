@@ -1,6 +1,6 @@
 # polarscan::evaluation: methods (matcher + optional restoration), metrics, figures. No pcl_io here:
 # reading data sets (PCD, CARMEN, bags) lives in polarscan::evaluation_datasets below.
-set(_eval_deps polarscan::common polarscan::filters polarscan::registration polarscan::robust polarscan::correlative pcl_common pcl_filters pcl_registration pcl_kdtree pcl_search Eigen3::Eigen)
+set(_eval_deps polarscan::common polarscan::filters polarscan::registration polarscan::robust polarscan::correlative polarscan::pointline pcl_common pcl_filters pcl_registration pcl_kdtree pcl_search Eigen3::Eigen)
 polarscan_add_library(evaluation
   SOURCES src/method.cpp src/method_runner.cpp src/metrics.cpp src/evaluate.cpp
   DEPENDS ${_eval_deps})

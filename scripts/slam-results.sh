@@ -87,11 +87,13 @@ else
   echo "slam-results: $shared/radish-corrected absent, Radish skipped" >&2
 fi
 # 3. The keyframe pairs of every Radish log: PSM and the robust pipeline with and without the wide basin
-# (psm+wide: the correlative search around the odometry guess, then PSM), after saturation detection.
+# (psm+wide: the correlative search around the odometry guess, then PSM) and the point-to-line refinement
+# (+refine: from the match and from the guess, against the reference scan's lines), after saturation
+# detection.
 if [ -d "$shared/radish-corrected" ]; then
   for name in acapulco belgioioso csail edmonton fhw freiburg-campus infinite-corridor orebro; do
     echo "## $name"
-    "$bin" eval --keyframes "$shared/radish-corrected/$name-corrected.log.gz" --methods psm,psm+wide,psm+moved,psm+wide+moved |
+    "$bin" eval --keyframes "$shared/radish-corrected/$name-corrected.log.gz" --methods psm,psm+wide,psm+moved,psm+wide+moved,psm+refine,psm+wide+refine,psm+wide+refine+moved |
       grep -E "^#|^method|all "
     echo
   done >"$out/radish-keyframes-wide.txt"

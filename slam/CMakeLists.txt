@@ -9,14 +9,12 @@ polarscan_add_library(slam
     src/loop_closure.cpp
     src/slam.cpp
     src/occupancy_grid.cpp
-    src/local_map.cpp
-    src/scan_refinement.cpp
     src/scan_deskew.cpp
     src/map_consistency.cpp
     src/wide_basin.cpp
     src/noise_scale.cpp
     src/timestamps.cpp
-  DEPENDS polarscan::robust polarscan::correlative polarscan::registration Eigen3::Eigen)
+  DEPENDS polarscan::robust polarscan::correlative polarscan::pointline polarscan::registration Eigen3::Eigen)
 target_link_libraries(polarscan_slam PRIVATE Ceres::ceres)
 
 # polarscan::slam_io: the file side of SLAM, above io and evaluation: scans from CARMEN logs, Radish keyframe

@@ -1,7 +1,7 @@
 include(GoogleTest)
 find_package(GTest REQUIRED)
 # One folder per library under test/, each with its own CMakeLists.txt using polarscan_add_test().
-foreach(area common simulation registration filters robust correlative io evaluation slam parameters apps)
+foreach(area common simulation registration filters robust correlative pointline io evaluation slam parameters apps)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

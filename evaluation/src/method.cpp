@@ -35,9 +35,11 @@ Interpolation parseInterpolationName(const std::string& name, const std::string&
 
 constexpr const char* kMovedSuffix = "+moved";
 constexpr const char* kWide = "wide";
+constexpr const char* kRefine = "refine";
 
 bool operator==(const Method& a, const Method& b) {
-  return a.matcher == b.matcher && a.restore == b.restore && a.targets == b.targets && a.wide == b.wide;
+  return a.matcher == b.matcher && a.restore == b.restore && a.targets == b.targets && a.wide == b.wide &&
+         a.refine == b.refine;
 }
 
 std::string toString(MatcherKind matcher) {
@@ -49,6 +51,7 @@ std::string toString(MatcherKind matcher) {
 std::string toString(const Method& method) {
   std::string out = toString(method.matcher);
   if (method.wide) out += std::string("+") + kWide;
+  if (method.refine) out += std::string("+") + kRefine;
   if (method.restore) out += std::string("+") + polarscan::toString(*method.restore);
   if (method.targets == TargetSource::kMoved) out += kMovedSuffix;
   return out;
@@ -80,12 +83,19 @@ Method parseMethod(const std::string& text) {
   }
   if (plus == std::string::npos) return method;
   std::string rest = text.substr(plus + 1);
-  const std::string wide = kWide;
-  if (rest.compare(0, wide.size(), wide) == 0 && (rest.size() == wide.size() || rest[wide.size()] == '+')) {
-    method.wide = true;
-    if (rest.size() == wide.size()) return method;
-    rest = rest.substr(wide.size() + 1);
-  }
+  // The stage words in their order: true and `rest` past the word and its '+' when it starts with it
+  // (`ended` when the word was the last part).
+  bool ended = false;
+  const auto stage = [&rest, &ended](const std::string& word) {
+    if (ended || rest.compare(0, word.size(), word) != 0 || (rest.size() != word.size() && rest[word.size()] != '+'))
+      return false;
+    ended = rest.size() == word.size();
+    rest = ended ? std::string() : rest.substr(word.size() + 1);
+    return true;
+  };
+  method.wide = stage(kWide);
+  method.refine = stage(kRefine);
+  if (ended) return method;
   method.restore = parseInterpolationName(rest, text);
   return method;
 }

@@ -98,6 +98,12 @@ Registration::Ptr makeMatcher(const Method& method, const MatcherConfig& config)
     wide->setRefinement(matcher);
     matcher = wide;
   }
+  if (method.refine) {
+    auto refine = std::make_shared<PointToLineRefinement<Point, Point>>();
+    refine->setConfig(config.refine);
+    refine->setMatcher(matcher);
+    matcher = refine;
+  }
   if (method.targets != TargetSource::kMoved) return matcher;
   auto robust = std::make_shared<RobustScanMatching<Point, Point>>();
   RobustMatchingConfig robust_config = config.robust;
@@ -212,6 +218,9 @@ MatchOutcome MethodRunner::match(const ScanCloud& reference, const ScanCloud& cu
     if (const auto* robust = dynamic_cast<const RobustScanMatching<Point, Point>*>(&matcher)) {
       if (!outcome.converged) outcome.reason = robust->getFailureMessage();
       outcome.covariance = robust->getCovariance();
+    } else if (const auto* refine = dynamic_cast<const PointToLineRefinement<Point, Point>*>(&matcher)) {
+      if (!outcome.converged) outcome.reason = refine->getFailureMessage();
+      outcome.covariance = refine->getCovariance();
     } else if (const auto* psm = dynamic_cast<const PolarScanMatching<Point, Point>*>(&matcher)) {
       if (!outcome.converged) outcome.reason = psm->getFailureMessage();
       outcome.covariance = psm->getCovariance();

@@ -5,7 +5,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "parameter_error.h"
+#include <polarscan/common/parameter_range.h>
 
 namespace polarscan {
 namespace slam {

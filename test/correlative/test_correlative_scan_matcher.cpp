@@ -12,19 +12,12 @@
 #include <polarscan/correlative/correlative_scan_matching.h>
 #include <polarscan/simulation/ray_caster.h>
 
+#include "../test_scenes.h"
+
 namespace polarscan {
 namespace {
 
-/** An L-shaped room with a pillar: no symmetry a match could flip to. */
-simulation::Scene lRoom() {
-  simulation::Scene scene;
-  const std::vector<Eigen::Vector2d> corners{{-4, -3}, {6, -3}, {6, 1}, {2, 1}, {2, 5}, {-4, 5}};
-  for (std::size_t i = 0; i < corners.size(); ++i)
-    scene.walls.push_back({corners[i], corners[(i + 1) % corners.size()]});
-  scene.discs.push_back({{-1.5, 2.5}, 0.3});
-  scene.walls.push_back({{3.5, -3}, {3.5, -2}});  // a cabinet's side
-  return scene;
-}
+using test::lRoom;
 
 std::vector<Eigen::Vector2d> returns(const simulation::Scene& scene, const simulation::Pose2& pose, unsigned seed) {
   simulation::RangeSensor sensor = simulation::RangeSensor::fromModel(SensorModel::kSickLms200_181, 0.01);

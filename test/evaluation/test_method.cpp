@@ -49,6 +49,18 @@ TEST(ParseMethod, ErrorsNameTheBadPart) {
   EXPECT_THROW(parseMethod("PSM"), MethodError);
   EXPECT_THROW(parseMethod("psm+wide+"), MethodError);
   EXPECT_THROW(parseMethod("psm+wide+wide"), MethodError);
+  EXPECT_THROW(parseMethod("psm+refine+"), MethodError);
+  EXPECT_THROW(parseMethod("psm+refine+wide"), MethodError);
+}
+
+TEST(ParseMethod, RefinementFollowsTheWideBasinAndPrecedesTheRestoration) {
+  for (const char* text : {"psm+refine", "icp+refine", "psm+wide+refine", "psm+wide+refine+moved", "psm+refine+linear+moved"}) {
+    const Method m = parseMethod(text);
+    EXPECT_TRUE(m.refine) << text;
+    EXPECT_EQ(toString(m), text);
+  }
+  EXPECT_FALSE(parseMethod("psm+wide").refine);
+  EXPECT_NE(parseMethod("psm+wide"), parseMethod("psm+wide+refine"));
 }
 
 TEST(ParseMethod, WideBasinComposesWithEveryMatcherAndTheRestoration) {

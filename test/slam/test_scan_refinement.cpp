@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <polarscan/simulation/ray_caster.h>
-#include <polarscan/slam/local_map.h>
+#include <polarscan/pointline/local_map.h>
 #include <polarscan/slam/scan_deskew.h>
-#include <polarscan/slam/scan_refinement.h>
+#include <polarscan/pointline/scan_refinement.h>
 
 #include "slam_scenes.h"
 

@@ -35,9 +35,11 @@ enum class TargetSource {
   * inside RobustScanMatching, which detects what moved between the scans and removes it (no
   * interpolation) or restores it (with one).
   *
-  * Written `MATCHER[+wide][+INTERPOLATION][+moved]`: matcher `psm`, `icp`, `icp2d`, `ndt2d`; `+wide` runs
-  * the matcher from the pose of a correlative search around the guess (CorrelativeScanMatching, the wide
-  * basin); interpolation `linear`, `nearest`, `polynomial`, `cartesian`; e.g. "psm", "psm+wide",
+  * Written `MATCHER[+wide][+refine][+INTERPOLATION][+moved]`: matcher `psm`, `icp`, `icp2d`, `ndt2d`;
+  * `+wide` runs the matcher from the pose of a correlative search around the guess (CorrelativeScanMatching,
+  * the wide basin); `+refine` polishes the match by point-to-line alignment to the reference scan's lines,
+  * from the match and from the guess (PointToLineRefinement, as SLAM refines against its local map);
+  * interpolation `linear`, `nearest`, `polynomial`, `cartesian`; e.g. "psm", "psm+wide", "psm+wide+refine",
   * "psm+linear", "icp+cartesian", "psm+moved" (moved returns removed), "psm+linear+moved" (restored with the
   * linear interpolation).
   */
@@ -49,6 +51,8 @@ struct Method {
   TargetSource targets = TargetSource::kPaper;
   /** \brief Start the matcher from a correlative search's pose (`+wide`); default false. */
   bool wide = false;
+  /** \brief Polish the match by point-to-line alignment (`+refine`); default false. */
+  bool refine = false;
 };
 
 bool operator==(const Method& a, const Method& b);
@@ -61,7 +65,7 @@ std::string toString(const Method& method);
 
 /** \brief Parses a matcher name (case-sensitive). \throws MethodError listing the valid names. */
 MatcherKind parseMatcherKind(const std::string& name);
-/** \brief Parses `MATCHER[+wide][+INTERPOLATION][+moved]`. \throws MethodError naming the bad part and the valid names. */
+/** \brief Parses `MATCHER[+wide][+refine][+INTERPOLATION][+moved]`. \throws MethodError naming the bad part and the valid names. */
 Method parseMethod(const std::string& text);
 /** \brief Parses a comma-separated list ("psm,psm+linear,icp"); empty items and duplicates are errors.
   * \throws MethodError. */

@@ -12,6 +12,7 @@
 #include <polarscan/correlative/correlative_scan_matcher.h>
 #include <polarscan/evaluation/method.h>
 #include <polarscan/filters/scan_restorer.h>
+#include <polarscan/pointline/point_to_line_refinement.h>
 #include <polarscan/registration/psm_config.h>
 #include <polarscan/robust/robust_scan_matching.h>
 
@@ -97,6 +98,8 @@ struct MatcherConfig {
   CorrelativeMatcherConfig wide;
   /** \brief Its window around the guess [m, m, rad]; default +-0.5 m, +-20 deg. */
   SearchWindow wide_window{0.5, 0.5, 20.0 * M_PI / 180.0};
+  /** \brief The point-to-line refinement of `+refine` methods (PointToLineRefinement::defaultConfig()). */
+  RefinementConfig refine = PointToLineRefinement<pcl::PointXYZ, pcl::PointXYZ>::defaultConfig();
   /** \brief Fewer finite points than this in either (restored) scan fail before matching; default 3,
     * range >= 3. */
   std::size_t min_valid_points = 3;

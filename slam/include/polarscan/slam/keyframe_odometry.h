@@ -6,13 +6,13 @@
 
 #include <Eigen/Core>
 
-#include <polarscan/slam/local_map.h>
+#include <polarscan/pointline/local_map.h>
 #include <polarscan/slam/noise_scale.h>
 #include <polarscan/slam/pose2.h>
 #include <polarscan/slam/scan_deskew.h>
 #include <polarscan/slam/scan_frame.h>
 #include <polarscan/slam/scan_matcher.h>
-#include <polarscan/slam/scan_refinement.h>
+#include <polarscan/pointline/scan_refinement.h>
 #include <polarscan/slam/wide_basin.h>
 
 namespace polarscan {

@@ -10,8 +10,8 @@
 
 #include <polarscan/correlative/correlative_scan_matcher.h>
 #include <polarscan/slam/keyframe_odometry.h>
-#include <polarscan/slam/local_map.h>
-#include <polarscan/slam/scan_refinement.h>
+#include <polarscan/pointline/local_map.h>
+#include <polarscan/pointline/scan_refinement.h>
 #include <polarscan/slam/scan_matcher.h>
 
 namespace polarscan {

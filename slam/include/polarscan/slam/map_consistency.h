@@ -6,9 +6,9 @@
 
 #include <Eigen/Core>
 
-#include <polarscan/slam/local_map.h>
+#include <polarscan/pointline/local_map.h>
 #include <polarscan/slam/pose2.h>
-#include <polarscan/slam/scan_refinement.h>
+#include <polarscan/pointline/scan_refinement.h>
 
 namespace polarscan {
 namespace slam {

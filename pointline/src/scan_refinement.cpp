@@ -1,14 +1,14 @@
-#include <polarscan/slam/scan_refinement.h>
+#include <polarscan/pointline/scan_refinement.h>
 
 #include <cmath>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
 
-#include "parameter_error.h"
+#include <polarscan/common/angle.h>
+#include <polarscan/common/parameter_range.h>
 
 namespace polarscan {
-namespace slam {
 
 void RefinementConfig::validate() const {
   const auto fail = [](const char* name, double value, const char* range) {
@@ -39,7 +39,7 @@ struct NormalEquations {
   double cost = 0.0;
 };
 
-NormalEquations linearise(const LocalMap& map, const std::vector<Eigen::Vector2d>& points, const Pose2& pose,
+NormalEquations linearise(const LineField& map, const std::vector<Eigen::Vector2d>& points, const Eigen::Vector3d& pose,
                           const RefinementConfig& config) {
   NormalEquations out;
   const double c = std::cos(pose.z()), s = std::sin(pose.z());
@@ -69,7 +69,7 @@ NormalEquations linearise(const LocalMap& map, const std::vector<Eigen::Vector2d
 
 }  // namespace
 
-Refinement refineScan(const LocalMap& map, const std::vector<Eigen::Vector2d>& points, const Pose2& start,
+Refinement refineScan(const LineField& map, const std::vector<Eigen::Vector2d>& points, const Eigen::Vector3d& start,
                       const RefinementConfig& config) {
   config.validate();
   Refinement out;
@@ -83,7 +83,7 @@ Refinement refineScan(const LocalMap& map, const std::vector<Eigen::Vector2d>& p
     out.message = "refinement: the scan has no valid return";
     return out;
   }
-  Pose2 pose = start;
+  Eigen::Vector3d pose = start;
   bool converged = false;
   NormalEquations eq = linearise(map, points, pose, config);
   for (std::size_t it = 0; it < config.max_iterations && !converged; ++it) {
@@ -116,7 +116,7 @@ Refinement refineScan(const LocalMap& map, const std::vector<Eigen::Vector2d>& p
     // the cost remains, the pose is a minimum.
     bool descended = false;
     for (int halving = 0; halving < 4 && !descended; ++halving, step *= 0.5) {
-      Pose2 next = pose + step;
+      Eigen::Vector3d next = pose + step;
       next.z() = wrapAngle(next.z());
       NormalEquations at_next = linearise(map, points, next, config);
       if (at_next.cost <= eq.cost) {
@@ -128,11 +128,10 @@ Refinement refineScan(const LocalMap& map, const std::vector<Eigen::Vector2d>& p
     converged = !descended ||
                 (step.head<2>().norm() < config.step_tolerance && std::abs(step.z()) < config.step_tolerance / 10.0);
   }
-  const Pose2 correction = between(start, pose);
-  if (correction.head<2>().norm() > config.max_correction_translation ||
-      std::abs(correction.z()) > config.max_correction_rotation) {
-    out.message = "refinement: moved " + std::to_string(correction.head<2>().norm()) + " m, " +
-                  std::to_string(std::abs(correction.z()) * 180.0 / M_PI) +
+  const double moved = (pose.head<2>() - start.head<2>()).norm();
+  const double turned = std::abs(wrapAngle(pose.z() - start.z()));
+  if (moved > config.max_correction_translation || turned > config.max_correction_rotation) {
+    out.message = "refinement: moved " + std::to_string(moved) + " m, " + std::to_string(turned * 180.0 / M_PI) +
                   " deg from the start (beyond max_correction_*)";
     return out;
   }
@@ -151,13 +150,12 @@ Refinement refineScan(const LocalMap& map, const std::vector<Eigen::Vector2d>& p
   return out;
 }
 
-Refinement refineScan(const LocalMap& map, const std::vector<Eigen::Vector2d>& points, const Pose2& start,
-                      const Pose2& prior, const RefinementConfig& config) {
+Refinement refineScan(const LineField& map, const std::vector<Eigen::Vector2d>& points, const Eigen::Vector3d& start,
+                      const Eigen::Vector3d& prior, const RefinementConfig& config) {
   Refinement r = refineScan(map, points, start, config);
   if (!r.converged || r.degenerate_directions == 0) return r;
   Refinement from_prior = refineScan(map, points, prior, config);
   return from_prior.converged ? from_prior : r;
 }
 
-}  // namespace slam
 }  // namespace polarscan

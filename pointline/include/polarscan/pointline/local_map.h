@@ -6,10 +6,9 @@
 
 #include <Eigen/Core>
 
-#include <polarscan/slam/pose2.h>
+#include <polarscan/pointline/line_field.h>
 
 namespace polarscan {
-namespace slam {
 
 /** \brief Parameters of a LocalMap. */
 struct LocalMapConfig {
@@ -28,20 +27,13 @@ struct LocalMapConfig {
   void validate() const;
 };
 
-/** \brief A line of the map near a query point: its centroid and unit normal (map frame). */
-struct MapLine {
-  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-  Eigen::Vector2d normal = Eigen::Vector2d::UnitX();
-  std::size_t points = 0;
-};
-
 /** \brief The returns of several scans in one frame, accumulated as first and second moments per grid
   * cell: the line near a point is the principal axis of the moments of the 2 x 2 cells around it, weighted
   * bilinearly by the point's place between their centres (so the line moves continuously with the point).
   * The range noise of every scan inserted averages out: the reason scan-to-map alignment beats
   * scan-to-scan.
   */
-class LocalMap {
+class LocalMap : public LineField {
  public:
   /** \throws std::invalid_argument for parameters out of range. */
   explicit LocalMap(const LocalMapConfig& config = LocalMapConfig());
@@ -50,9 +42,9 @@ class LocalMap {
   void clear();
   /** \brief Inserts the returns of a scan, `points` in the sensor frame [m], taken at `pose` (sensor in the
     * map frame [m, m, rad]). */
-  void insert(const std::vector<Eigen::Vector2d>& points, const Pose2& pose);
+  void insert(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector3d& pose);
   /** \brief The line near `point` (map frame [m]), or none where too few points or no line (a corner). */
-  std::optional<MapLine> line(const Eigen::Vector2d& point) const;
+  std::optional<MapLine> line(const Eigen::Vector2d& point) const override;
 
   std::size_t pointCount() const { return points_; }
   std::size_t scanCount() const { return scans_; }
@@ -84,5 +76,4 @@ class LocalMap {
   std::size_t scans_ = 0;
 };
 
-}  // namespace slam
 }  // namespace polarscan

@@ -1,13 +1,12 @@
-#include <polarscan/slam/local_map.h>
+#include <polarscan/pointline/local_map.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 
-#include "parameter_error.h"
+#include <polarscan/common/parameter_range.h>
 
 namespace polarscan {
-namespace slam {
 
 void LocalMapConfig::validate() const {
   const auto fail = [](const char* name, double value, const char* range) {
@@ -65,7 +64,7 @@ void LocalMap::grow() {
     if (s.used) cell(s.ix, s.iy) = s.moments;
 }
 
-void LocalMap::insert(const std::vector<Eigen::Vector2d>& points, const Pose2& pose) {
+void LocalMap::insert(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector3d& pose) {
   const double c = std::cos(pose.z()), s = std::sin(pose.z());
   for (const Eigen::Vector2d& p : points) {
     const double x = pose.x() + c * p.x() - s * p.y(), y = pose.y() + s * p.x() + c * p.y();
@@ -126,5 +125,4 @@ std::optional<MapLine> LocalMap::line(const Eigen::Vector2d& point) const {
   return line;
 }
 
-}  // namespace slam
 }  // namespace polarscan

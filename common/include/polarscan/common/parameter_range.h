@@ -1,11 +1,10 @@
 #pragma once
-// Private to slam/src: the message of a configuration parameter out of its range.
+// The message of a configuration parameter out of its range, shared by the libraries' validate().
 
 #include <stdexcept>
 #include <string>
 
 namespace polarscan {
-namespace slam {
 
 /** \brief Throws std::invalid_argument "<stage> <name> = <value> is out of range (<range>)". */
 [[noreturn]] inline void throwOutOfRange(const char* stage, const char* name, double value, const char* range) {
@@ -13,5 +12,4 @@ namespace slam {
                               range + ")");
 }
 
-}  // namespace slam
 }  // namespace polarscan

@@ -6,13 +6,11 @@
 
 #include <Eigen/Core>
 
-#include <polarscan/slam/local_map.h>
-#include <polarscan/slam/pose2.h>
+#include <polarscan/pointline/local_map.h>
 
 namespace polarscan {
-namespace slam {
 
-/** \brief Parameters of the point-to-line refinement of a scan against a LocalMap. */
+/** \brief Parameters of the point-to-line refinement of a scan against a LineField (a LocalMap, ScanLines). */
 struct RefinementConfig {
   /** \brief Gauss-Newton iterations at most (each re-associates every return with its line); default 20;
     * range >= 1. */
@@ -49,7 +47,7 @@ struct RefinementConfig {
 
 /** \brief The outcome of a refinement. */
 struct Refinement {
-  Pose2 pose = Pose2::Zero();  ///< the scan's pose in the map frame (the start when it failed)
+  Eigen::Vector3d pose = Eigen::Vector3d::Zero();  ///< the scan's pose in the map frame (the start when it failed)
   /** \brief Covariance of `pose` [m^2, rad^2]: sigma^2 (J^T W J)^-1, sigma^2 the weighted mean squared
     * distance to the lines (identity when it failed). */
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
@@ -61,21 +59,21 @@ struct Refinement {
   std::size_t degenerate_directions = 0;  ///< kept at the start (see degeneracy_ratio)
 };
 
-/** \brief Point-to-line alignment of a scan's returns (`points`, sensor frame [m], e.g. deskewedPoints()) against a LocalMap (Censi 2008's PL-ICP metric, against lines
-  * fitted to many scans): iteratively reweighted Gauss-Newton on the distances of the returns to their
+/** \brief Point-to-line alignment of a scan's returns (`points`, sensor frame [m], e.g. slam::deskewedPoints())
+  * against a LineField: a LocalMap's lines fitted to many scans, or one scan's ScanLines (Censi 2008's PL-ICP
+  * metric): iteratively reweighted Gauss-Newton on the distances of the returns to their
   * lines, n^T (R p + t - c), with Cauchy weights, re-associating every iteration. Meant to polish a
   * converged PSM match: it moves the pose by at most max_correction_* and says when it failed (too few
   * returns near a line, a too large correction, no convergence), never returns a non-finite pose.
   */
-Refinement refineScan(const LocalMap& map, const std::vector<Eigen::Vector2d>& points, const Pose2& start,
+Refinement refineScan(const LineField& map, const std::vector<Eigen::Vector2d>& points, const Eigen::Vector3d& start,
                       const RefinementConfig& config = RefinementConfig());
 
 /** \brief refineScan() from `start` (PSM's match); where the map leaves a direction degenerate, once more
   * from `prior` (the motion prior, or a pose graph's estimate), which that second result keeps along it when
   * it converges: along a corridor's axis the scans say nothing and PSM's match may have slid (on the
   * simulated loop of test/slam, by up to 29 cm). */
-Refinement refineScan(const LocalMap& map, const std::vector<Eigen::Vector2d>& points, const Pose2& start,
-                      const Pose2& prior, const RefinementConfig& config = RefinementConfig());
+Refinement refineScan(const LineField& map, const std::vector<Eigen::Vector2d>& points, const Eigen::Vector3d& start,
+                      const Eigen::Vector3d& prior, const RefinementConfig& config = RefinementConfig());
 
-}  // namespace slam
 }  // namespace polarscan
