@@ -36,11 +36,13 @@ JsonObject& JsonObject::add(const std::string& key, const std::string& json) {
   return *this;
 }
 
-JsonObject& JsonObject::addNumber(const std::string& key, double value) {
-  if (!std::isfinite(value)) return add(key, "null");
+std::string jsonNumber(double value) {
+  if (!std::isfinite(value)) return "null";
   char buf[32];  // the shortest text that reads back to the same double
-  return add(key, std::string(buf, std::to_chars(buf, buf + sizeof buf, value).ptr));
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, value).ptr);
 }
+
+JsonObject& JsonObject::addNumber(const std::string& key, double value) { return add(key, jsonNumber(value)); }
 
 JsonObject& JsonObject::addInteger(const std::string& key, std::int64_t value) { return add(key, std::to_string(value)); }
 

@@ -28,5 +28,8 @@ class JsonObject {
 /** \brief A JSON string literal with quotes and escapes. */
 std::string jsonString(const std::string& text);
 
+/** \brief A JSON number in the shortest form that reads back to the same double; "null" for NaN, infinities. */
+std::string jsonNumber(double value);
+
 }  // namespace apps
 }  // namespace polarscan

@@ -2,7 +2,9 @@
 //
 // Pairs: the test room seen by a SICK LMS200 (181 beams over 180 deg) and by a Hokuyo UTM-30LX
 // (1081 beams over 270 deg); four current poses 0.2-0.4 m and 3-8 deg from the reference, matched from
-// the identity guess. Every match sets a new target (PSM preprocesses it, ICP builds its kd-tree), so the
+// the identity guess. "Walkers": the first 20 dynamic pairs of `polarscan simulate --seed 1` (corridors,
+// offices, halls, junctions with people and doors; every return to 30 m) at 181 and 1081 beams, where the
+// robust weights, the full range and the restarts cost what the room does not (issue 18). Every match sets a new target (PSM preprocesses it, ICP builds its kd-tree), so the
 // numbers are per scan pair; "cached_target" keeps the target (scan-to-keyframe use). ICP runs with
 // PCL's default parameters on the NaN-free clouds. The summary printed at the end gives the median time
 // (CPU time: the machine is shared) per match and the ICP / PSM ratio.
@@ -85,6 +87,37 @@ void BM_Psm(benchmark::State& state) {
   state.counters["iterations"] = psm.getResult().iterations;
 }
 
+const std::vector<Pair>& walkerPairs(int beams) {
+  static std::map<int, std::vector<Pair>> cache;
+  auto it = cache.find(beams);
+  if (it == cache.end()) it = cache.emplace(beams, polarscan::bench::simulatedDynamicPairs(beams, 20)).first;
+  return it->second;
+}
+
+/** PSM on the walker pairs; a failed match is reported in the counters, not an error (some pairs fail). */
+void BM_PsmWalkers(benchmark::State& state) {
+  const std::vector<Pair>& ps = walkerPairs(static_cast<int>(state.range(0)));
+  polarscan::PolarScanMatching<pcl::PointXYZ, pcl::PointXYZ> psm;
+  Cloud aligned;
+  std::size_t k = 0, failures = 0, iterations = 0;
+  for (auto _ : state) {
+    const Pair& p = ps[k++ % ps.size()];
+    psm.setInputTarget(p.target);
+    psm.setInputSource(p.source);
+    psm.align(aligned);
+    failures += psm.hasConverged() ? 0 : 1;
+    iterations += static_cast<std::size_t>(psm.getResult().iterations);
+    benchmark::DoNotOptimize(aligned.data());
+  }
+  state.counters["failed"] = benchmark::Counter(static_cast<double>(failures), benchmark::Counter::kAvgIterations);
+  state.counters["iterations"] = benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
+}
+
+void BM_IcpWalkers(benchmark::State& state) {
+  pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;  // PCL defaults
+  polarscan::bench::alignDenseInTurn(state, icp, walkerPairs(static_cast<int>(state.range(0))));
+}
+
 void BM_PsmCachedTarget(benchmark::State& state) {
   const Pair& p = pairs(modelOf(state)).front();
   polarscan::PolarScanMatching<pcl::PointXYZ, pcl::PointXYZ> psm;
@@ -107,6 +140,8 @@ void BM_Icp(benchmark::State& state) {
 BENCHMARK(BM_Psm)->Arg(181)->Arg(1081)->Unit(benchmark::kMicrosecond)->Repetitions(5);
 BENCHMARK(BM_PsmCachedTarget)->Arg(181)->Arg(1081)->Unit(benchmark::kMicrosecond)->Repetitions(5);
 BENCHMARK(BM_Icp)->Arg(181)->Arg(1081)->Unit(benchmark::kMicrosecond)->Repetitions(5);
+BENCHMARK(BM_PsmWalkers)->Arg(181)->Arg(1081)->Unit(benchmark::kMicrosecond)->Repetitions(5);
+BENCHMARK(BM_IcpWalkers)->Arg(181)->Arg(1081)->Unit(benchmark::kMicrosecond)->Repetitions(5);
 
 /** Console output plus a summary of the medians and the ICP / PSM ratios. */
 class SummaryReporter : public polarscan::bench::MedianReporter {
@@ -119,6 +154,12 @@ class SummaryReporter : public polarscan::bench::MedianReporter {
       const double cached = median("BM_PsmCachedTarget/" + std::string(beams));
       const double icp = median("BM_Icp/" + std::string(beams));
       std::cout << "  " << beams << " beams: PSM " << psm << " us (cached target " << cached << " us), ICP " << icp
+                << " us, ICP/PSM = " << (psm > 0 ? icp / psm : 0.0) << "x\n";
+    }
+    for (const char* beams : {"181", "1081"}) {
+      const double psm = median("BM_PsmWalkers/" + std::string(beams));
+      const double icp = median("BM_IcpWalkers/" + std::string(beams));
+      std::cout << "  " << beams << " beams, 20 pairs with walkers: PSM " << psm << " us, ICP " << icp
                 << " us, ICP/PSM = " << (psm > 0 ? icp / psm : 0.0) << "x\n";
     }
   }

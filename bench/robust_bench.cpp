@@ -35,24 +35,10 @@ using Cloud = pcl::PointCloud<Point>;
 
 using Pair = bench::PairClouds;
 
-std::vector<Pair> makePairs(int beams) {
-  simulation::PairGeneratorConfig config;
-  if (beams != 181) config.sensor = simulation::RangeSensor::fromModel(SensorModel::kHokuyoUtm30lx, 0.01);
-  config.families = {simulation::SceneFamily::kCorridor, simulation::SceneFamily::kOffice, simulation::SceneFamily::kHall,
-                     simulation::SceneFamily::kJunction};
-  const simulation::PairGenerator generator(config);
-  std::vector<Pair> pairs;
-  for (std::size_t i = 0; i < 20; ++i) {
-    const simulation::ScanPair sp = generator.generate(i);
-    pairs.push_back(bench::pairClouds(sp.reference, sp.current));
-  }
-  return pairs;
-}
-
 const std::vector<Pair>& pairs(int beams) {
   static std::map<int, std::vector<Pair>> cache;
   auto it = cache.find(beams);
-  if (it == cache.end()) it = cache.emplace(beams, makePairs(beams)).first;
+  if (it == cache.end()) it = cache.emplace(beams, bench::simulatedDynamicPairs(beams, 20)).first;
   return it->second;
 }
 

@@ -1,5 +1,6 @@
 // `polarscan eval`: every method on a simulated pair set, a CARMEN log with relations, a GMapping keyframe
 // log or a stationary ROS bag, as a table, JSON and a per-pair file (issue 4).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -113,6 +114,27 @@ void printTable(const EvalSet& set, const std::vector<Summary>& summaries) {
   }
 }
 
+/** \brief Whether the matchers' covariances hold their errors: per method with a covariance (and family),
+  * the converged matches off by more than the first threshold, the NEES and the share outside the 99 %
+  * ellipsoid. Meaningful only where the truth is exact (simulated pairs, the still scanner). */
+void printConsistency(const std::vector<Summary>& summaries) {
+  bool any = false;
+  for (const auto& s : summaries) any = any || s.with_covariance > 0;
+  if (!any) return;
+  std::printf("# consistency of the converged matches: wrong = off by more than %s; NEES = mean squared Mahalanobis "
+              "distance of the error under the match's own covariance (3 when consistent); out99 = outside the "
+              "99 %% ellipsoid (> %.2f)\n",
+              summaries.front().thresholds.front().label().c_str(), kChiSquare3Dof99);
+  std::printf("%-16s %-12s %6s %7s %9s %7s\n", "method", "family", "conv", "wrong%", "NEES", "out99%");
+  for (const auto& s : summaries) {
+    if (s.with_covariance == 0) continue;
+    const double converged = static_cast<double>(std::max<std::size_t>(s.converged, 1));
+    std::printf("%-16s %-12s %6zu %6.1f%% %9.2f %6.1f%%\n", s.method.c_str(), s.family.empty() ? "all" : s.family.c_str(),
+                s.converged, 100.0 * static_cast<double>(s.converged_wrong) / converged, s.mean_nees,
+                100.0 * static_cast<double>(s.outside_99) / static_cast<double>(s.with_covariance));
+  }
+}
+
 std::string summaryJson(const Summary& s) {
   JsonObject success;
   for (std::size_t k = 0; k < s.thresholds.size(); ++k) success.addNumber(s.thresholds[k].label(), s.success_rate[k]);
@@ -129,7 +151,11 @@ std::string summaryJson(const Summary& s) {
       .addNumber("mean_r_deg", kRadToDeg * s.mean_rotation)
       .addNumber("std_r_deg", kRadToDeg * s.std_rotation)
       .addNumber("median_match_us", s.median_match_us)
-      .addNumber("median_restore_us", s.median_restore_us);
+      .addNumber("median_restore_us", s.median_restore_us)
+      .addInteger("converged_wrong", static_cast<std::int64_t>(s.converged_wrong))
+      .addInteger("with_covariance", static_cast<std::int64_t>(s.with_covariance))
+      .addNumber("mean_nees", s.mean_nees)
+      .addInteger("outside_99", static_cast<std::int64_t>(s.outside_99));
   return json.str();
 }
 
@@ -158,13 +184,16 @@ void printJson(const EvalSet& set, const std::vector<Summary>& summaries) {
 void writePerPair(const std::string& path, const std::vector<PairResult>& results) {
   io::AtomicFile file(path);
   std::ofstream& out = file.stream();
-  out << "id\tmethod\tx\ty\ttheta\tconverged\tmatch_us\trestore_us\terr_t\terr_theta\n";
-  char line[256];
+  out << "id\tmethod\tx\ty\ttheta\tconverged\tmatch_us\trestore_us\terr_t\terr_theta"
+         "\tcov_xx\tcov_xy\tcov_xt\tcov_yy\tcov_yt\tcov_tt\n";
+  char line[512];
   for (const auto& r : results) {
     const evaluation::PoseError e = r.matchError();
-    std::snprintf(line, sizeof line, "\t%.9f\t%.9f\t%.9f\t%d\t%.1f\t%.1f\t%.9f\t%.9f\n", r.outcome.pose.x(),
-                  r.outcome.pose.y(), r.outcome.pose.z(), r.outcome.converged ? 1 : 0, r.outcome.match_us,
-                  r.outcome.restore_us, e.translation, e.rotation);
+    const Eigen::Matrix3d& c = r.outcome.covariance;
+    std::snprintf(line, sizeof line, "\t%.9f\t%.9f\t%.9f\t%d\t%.1f\t%.1f\t%.9f\t%.9f\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\n",
+                  r.outcome.pose.x(), r.outcome.pose.y(), r.outcome.pose.z(), r.outcome.converged ? 1 : 0,
+                  r.outcome.match_us, r.outcome.restore_us, e.translation, e.rotation, c(0, 0), c(0, 1), c(0, 2),
+                  c(1, 1), c(1, 2), c(2, 2));
     out << r.id << '\t' << r.method << line;
   }
   try {
@@ -210,7 +239,8 @@ int runEval(const std::vector<std::string>& args) {
       ("limit", po::value<std::size_t>()->default_value(0), "use only the first N pairs (0: all)")
       ("json", po::bool_switch(), "print one JSON object instead of the table")
       ("per-pair", po::value<std::string>(),
-       "write a TSV: id method x y theta converged match_us restore_us err_t err_theta [m, rad, us]");
+       "write a TSV: id method x y theta converged match_us restore_us err_t err_theta cov_xx cov_xy cov_xt "
+       "cov_yy cov_yt cov_tt [m, rad, us; m^2, m rad, rad^2]");
   addMatcherOptions(cl, {"interpolation"});  // the methods' interpolation
   addTrajectoryEvalOptions(cl);
   if (!cl.parse(args)) return kExitOk;
@@ -237,8 +267,10 @@ int runEval(const std::vector<std::string>& args) {
   if (cl.has("per-pair")) writePerPair(cl.get<std::string>("per-pair"), results);
   if (cl.get<bool>("json"))
     printJson(set, summaries);
-  else
+  else {
     printTable(set, summaries);
+    if (set.mode == "pairs" || set.mode == "stationary") printConsistency(summaries);
+  }
   if (!set.stats.skipped.empty()) {
     std::fprintf(stderr, "polarscan eval: %zu unreadable input(s) skipped (see the summary)\n",
                  set.stats.skipped.size());

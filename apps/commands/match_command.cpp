@@ -1,4 +1,5 @@
 // `polarscan match`: the pose of one scan's sensor in another scan's frame, by PSM or a PCL matcher (issue 2).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -58,21 +59,57 @@ const char* targetsName(const evaluation::Method& method) {
   return method.targets == evaluation::TargetSource::kMoved ? "moved" : "paper";
 }
 
-void printText(const evaluation::Method& method, const evaluation::MatchOutcome& r) {
-  char line[160];
+/** \brief A match timed warm, and the one-time set-up its first call in this process cost. */
+struct TimedMatch {
+  evaluation::MatchOutcome outcome;  ///< the second (warm) run: match_us and restore_us are its times
+  double setup_us = 0.0;             ///< the first run's time minus the second's [us], at least 0
+};
+
+/** \brief Runs the match twice: a fresh process pays once for page faults, buffer allocation and lazily
+  * built tables, which is not the cost of a match. The runs give the same result (the matchers are
+  * deterministic and keep no state between matches that changes it). */
+TimedMatch timedMatch(evaluation::MethodRunner& runner, const ScanFile& ref, const ScanFile& cur,
+                      const Eigen::Vector3d& guess) {
+  const evaluation::MatchOutcome cold = runner.match(ref.cloud, cur.cloud, guess);
+  TimedMatch timed{runner.match(ref.cloud, cur.cloud, guess), 0.0};
+  const auto total = [](const evaluation::MatchOutcome& o) { return o.match_us + o.restore_us; };
+  timed.setup_us = std::max(0.0, total(cold) - total(timed.outcome));
+  return timed;
+}
+
+/** \brief The covariance as [[xx, xy, xt], [yx, yy, yt], [tx, ty, tt]] (m^2, m rad, rad^2), null entries for
+  * matchers without one. */
+std::string covarianceJson(const Eigen::Matrix3d& c) {
+  std::string rows;
+  for (int i = 0; i < 3; ++i)
+    rows += std::string(i ? "," : "") + "[" + jsonNumber(c(i, 0)) + "," + jsonNumber(c(i, 1)) + "," +
+            jsonNumber(c(i, 2)) + "]";
+  return "[" + rows + "]";
+}
+
+void printText(const evaluation::Method& method, const TimedMatch& timed) {
+  const evaluation::MatchOutcome& r = timed.outcome;
+  char line[200];
   std::printf("method      %s\n", evaluation::toString(method.matcher).c_str());
   std::snprintf(line, sizeof line, "x           %.6f m\ny           %.6f m\ntheta       %.6f rad (%.3f deg)\n",
                 r.pose.x(), r.pose.y(), r.pose.z(), r.pose.z() * 180.0 / M_PI);
   std::fputs(line, stdout);
   std::printf("converged   %s\n", r.converged ? "yes" : "no");
   if (!r.converged) std::printf("reason      %s\n", r.reason.c_str());
-  std::printf("iterations  %d\nmatch_us    %.1f\n", r.iterations, r.match_us);
-  if (method.restore) std::printf("restore     %s\nrestore_us  %.1f\n", interpolationName(method).c_str(), r.restore_us);
-  if (method.restore || method.targets == evaluation::TargetSource::kMoved)
-    std::printf("targets     %s\n", targetsName(method));
+  if (r.covariance.allFinite()) {
+    std::snprintf(line, sizeof line, "std         %.4f m, %.4f m, %.4f deg (x, y, theta; covariance in --json)\n",
+                  std::sqrt(r.covariance(0, 0)), std::sqrt(r.covariance(1, 1)),
+                  std::sqrt(r.covariance(2, 2)) * 180.0 / M_PI);
+    std::fputs(line, stdout);
+  }
+  std::printf("iterations  %d\nmatch_us    %.1f\nsetup_us    %.1f\n", r.iterations, r.match_us, timed.setup_us);
+  const bool restores = method.restore || method.targets == evaluation::TargetSource::kMoved;
+  if (method.restore) std::printf("restore     %s\n", interpolationName(method).c_str());
+  if (restores) std::printf("restore_us  %.1f\ntargets     %s\n", r.restore_us, targetsName(method));
 }
 
-std::string jsonOutcome(const evaluation::Method& method, const evaluation::MatchOutcome& r) {
+std::string jsonOutcome(const evaluation::Method& method, const TimedMatch& timed) {
+  const evaluation::MatchOutcome& r = timed.outcome;
   JsonObject json;
   json.addString("method", evaluation::toString(method.matcher))
       .addNumber("x", r.pose.x())
@@ -80,10 +117,13 @@ std::string jsonOutcome(const evaluation::Method& method, const evaluation::Matc
       .addNumber("theta", r.pose.z())
       .addBool("converged", r.converged)
       .addInteger("iterations", r.iterations)
-      .addNumber("match_us", r.match_us);
+      .addNumber("match_us", r.match_us)
+      .addNumber("setup_us", timed.setup_us)
+      .addRaw("covariance", covarianceJson(r.covariance));
   if (!r.converged) json.addString("reason", r.reason);
-  if (method.restore) json.addString("restore", interpolationName(method)).addNumber("restore_us", r.restore_us);
-  if (method.restore || method.targets == evaluation::TargetSource::kMoved) json.addString("targets", targetsName(method));
+  if (method.restore) json.addString("restore", interpolationName(method));
+  if (method.restore || method.targets == evaluation::TargetSource::kMoved)
+    json.addNumber("restore_us", r.restore_us).addString("targets", targetsName(method));
   return json.str();
 }
 
@@ -92,7 +132,9 @@ int runMatch(const std::vector<std::string>& args) {
                  "REF CUR [--method psm|icp|icp2d|ndt2d] [--guess x,y,theta] [--restore INTERP] [--targets paper|moved] "
                  "[--max-range M] [--sensor S] [--config FILE] [--PARAMETER VALUE] [--json]",
                  "Matches scan CUR against scan REF and prints the pose of CUR's sensor in REF's frame (x, y in\n"
-                 "metres, theta in radians), whether the match converged, the iterations and the match time.\n"
+                 "metres, theta in radians), whether the match converged, its covariance, the iterations, the\n"
+                 "match time (match_us: a warm run, the match itself) and what the first call in this process\n"
+                 "cost on top (setup_us: page faults, buffers, lazily built tables; the match runs twice).\n"
                  "Exit status: 0 converged, 1 not converged, 2 bad input or usage.");
   cl.positional("REF", "reference scan (PCD, one point per beam, NaN for no return)")
       .positional("CUR", "current scan (PCD)");
@@ -107,7 +149,8 @@ int runMatch(const std::vector<std::string>& args) {
        "restoration targets: moved (the default with --restore: returns the other scan saw through after a "
        "first match; removed, or restored with --restore) or paper (Eqs. 13-14, each scan on its own)")
       ("json", po::bool_switch(), "print one JSON object: method x y theta converged iterations match_us "
-                                  "(+ reason on failure, + restore restore_us with --restore, + targets)");
+                                  "setup_us covariance (3x3: x, y, theta [m^2, rad^2]; null without one) (+ reason on "
+                                  "failure, + restore_us with --restore or +moved, + restore, + targets)");
   addMatcherOptions(cl, {"interpolation"});  // the method's interpolation (--restore)
   if (!cl.parse(args)) return kExitOk;
 
@@ -119,12 +162,12 @@ int runMatch(const std::vector<std::string>& args) {
   evaluation::MatcherConfig config;
   applyMatcherOptions(cl, config);
   evaluation::MethodRunner runner(method, config);
-  const evaluation::MatchOutcome outcome = runner.match(ref.cloud, cur.cloud, Eigen::Vector3d(guess[0], guess[1], guess[2]));
+  const TimedMatch timed = timedMatch(runner, ref, cur, Eigen::Vector3d(guess[0], guess[1], guess[2]));
   if (cl.get<bool>("json"))
-    std::cout << jsonOutcome(method, outcome) << std::endl;
+    std::cout << jsonOutcome(method, timed) << std::endl;
   else
-    printText(method, outcome);
-  return outcome.converged ? kExitOk : kExitNotConverged;
+    printText(method, timed);
+  return timed.outcome.converged ? kExitOk : kExitNotConverged;
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The one translation unit that instantiates PCL's ICP and NDT (each costs ~12 s / 1 GB to compile).
 #include <polarscan/evaluation/method_runner.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -204,6 +205,9 @@ MatchOutcome MethodRunner::match(const ScanCloud& reference, const ScanCloud& cu
     if (const auto* robust = dynamic_cast<const RobustScanMatching<Point, Point>*>(&matcher)) {
       if (!outcome.converged) outcome.reason = robust->getFailureMessage();
       outcome.covariance = robust->getCovariance();
+      // Detection and removal or restoration of both scans: restoration time, as for the paper's targets.
+      outcome.restore_us = robust->getCleaningMicroseconds();
+      outcome.match_us = std::max(0.0, outcome.match_us - outcome.restore_us);
     } else if (const auto* psm = dynamic_cast<const PolarScanMatching<Point, Point>*>(&matcher)) {
       if (!outcome.converged) outcome.reason = psm->getFailureMessage();
       outcome.covariance = psm->getCovariance();

@@ -5,6 +5,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include <Eigen/Cholesky>
+
 namespace polarscan {
 namespace evaluation {
 
@@ -47,6 +49,16 @@ bool PairResult::succeeded(const SuccessThreshold& threshold) const {
   return e.translation <= threshold.translation && e.rotation <= threshold.rotation;
 }
 
+double PairResult::mahalanobisSquared() const {
+  const Eigen::Matrix3d& c = outcome.covariance;
+  if (!c.allFinite()) return std::nan("");
+  const Eigen::LLT<Eigen::Matrix3d> llt(c);
+  if (llt.info() != Eigen::Success) return std::nan("");
+  Eigen::Vector3d e = outcome.pose - truth;
+  e.z() = wrapAngle(e.z());
+  return e.dot(llt.solve(e));
+}
+
 PairResult guessOnlyResult(const std::string& id, const std::string& family, const Eigen::Vector3d& guess,
                            const Eigen::Vector3d& truth, const std::string& name) {
   PairResult r;
@@ -77,11 +89,19 @@ Summary summarize(const std::vector<PairResult>& results, const std::vector<Succ
   s.method = results.front().method;
   s.family = results.front().family;
   s.pairs = results.size();
-  std::vector<double> translation, rotation, match_us, restore_us;
+  std::vector<double> translation, rotation, match_us, restore_us, nees;
   std::vector<std::size_t> successes(thresholds.size(), 0);
   for (const auto& r : results) {
     if (r.family != s.family) s.family.clear();
-    if (r.outcome.converged) ++s.converged;
+    if (r.outcome.converged) {
+      ++s.converged;
+      if (!thresholds.empty() && !r.succeeded(thresholds.front())) ++s.converged_wrong;
+      const double d2 = r.mahalanobisSquared();
+      if (std::isfinite(d2)) {
+        nees.push_back(d2);
+        s.outside_99 += d2 > kChiSquare3Dof99;
+      }
+    }
     for (std::size_t k = 0; k < thresholds.size(); ++k)
       if (r.succeeded(thresholds[k])) ++successes[k];
     const PoseError e = r.effectiveError();
@@ -100,6 +120,8 @@ Summary summarize(const std::vector<PairResult>& results, const std::vector<Succ
   s.std_rotation = sampleStd(rotation);
   s.median_match_us = median(match_us);
   s.median_restore_us = median(restore_us);
+  s.with_covariance = nees.size();
+  s.mean_nees = nees.empty() ? std::nan("") : mean(nees);
   return s;
 }
 

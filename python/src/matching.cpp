@@ -94,7 +94,8 @@ void bindMatching(py::module_& m) {
       .def_readonly("iterations", &evaluation::MatchOutcome::iterations)
       .def_readonly("match_us", &evaluation::MatchOutcome::match_us, "wall time of the matcher [us]")
       .def_readonly("restore_us", &evaluation::MatchOutcome::restore_us,
-                    "wall time restoring both scans [us] (methods with paper targets)")
+                    "wall time restoring both scans [us]: the paper's targets, or for +moved methods detecting what moved and "
+                    "removing or restoring it (not in match_us)")
       .def("__repr__", [](const evaluation::MatchOutcome& r) {
         return "<polarscan.MatchResult pose (" + std::to_string(r.pose.x()) + ", " + std::to_string(r.pose.y()) + ", " +
                std::to_string(r.pose.z()) + ") " + (r.converged ? "converged" : "failed: " + r.reason) + ">";

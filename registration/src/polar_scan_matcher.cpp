@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 #include <polarscan/common/angle.h>
@@ -14,6 +15,8 @@ namespace {
 
 /** Parabolic refinement needs a curvature above this [m] (the reference's 0.01 cm). */
 constexpr double kMinOrientationCurvature = 1e-4;
+/** Two-sided 99 % quantile of the standard normal: agreementContrast() orders two poses beyond it. */
+constexpr double kContrastZ = 2.576;
 
 /** Copies `range` into the masked form, usable(j) deciding the mask. */
 template <typename Usable>
@@ -75,7 +78,13 @@ ResidualSelection PolarScanMatcher::selection() const {
 ResidualSelection PolarScanMatcher::robustSelection(const ResidualSelection& select) {
   const PsmMatchingConfig& m = config_.matching;
   if (m.robust_scale_factor <= 0.0) return select;
-  const double scale = robustResidualScale(translation_rows_, resampled_, select, residual_scratch_);
+  // Medians up to the largest float x with k (1.4826 x) <= floor give C = floor^2: no selection needed.
+  float at_most = static_cast<float>(m.robust_scale_floor / (1.4826 * m.robust_scale_factor));
+  while (m.robust_scale_factor * (1.4826 * static_cast<double>(at_most)) > m.robust_scale_floor)
+    at_most = std::nextafter(at_most, 0.0f);
+  while (m.robust_scale_factor * (1.4826 * static_cast<double>(std::nextafter(at_most, 1.0f))) <= m.robust_scale_floor)
+    at_most = std::nextafter(at_most, 1.0f);
+  const double scale = robustResidualScale(translation_rows_, resampled_, select, residual_scratch_, at_most);
   if (!std::isfinite(scale)) return select;
   const double s = std::max(m.robust_scale_floor, m.robust_scale_factor * scale);
   ResidualSelection robust = select;
@@ -121,6 +130,7 @@ PsmResult PolarScanMatcher::match(const PolarScan& current, const Eigen::Vector3
   resampled_valid_ = false;
 
   Run run = iterate(result.pose, true, callback);
+  if (run.failure == PsmFailure::kNone && run.has_rival) settleOrientation(run, result.pose);
   MatchQuality quality = evaluate(run);
   if (run.failure == PsmFailure::kNone && quality.translation_condition < m.restart_condition)
     restartAlongWeakDirection(run, quality);
@@ -157,20 +167,73 @@ PsmResult PolarScanMatcher::match(const PolarScan& current, const Eigen::Vector3
 
 MatchQuality PolarScanMatcher::evaluate(const Run& run) {
   projectAndResample(run.pose);
-  return evaluateMatch(translation_rows_, resampled_, run.pose, run.selection, config_.matching.residual_sigma_floor);
+  // Lags: the median filter's window less one, plus one for the resampling between beams.
+  return evaluateMatch(translation_rows_, resampled_, run.pose, run.selection, config_.matching.residual_sigma_floor,
+                       static_cast<std::size_t>(config_.preprocessing.median_window));
 }
 
-double PolarScanMatcher::agreement(const Eigen::Vector3d& pose) {
+void PolarScanMatcher::agreementTerms(const Eigen::Vector3d& pose, std::vector<double>& terms) {
   projectAndResample(pose);
   const ResidualBounds bounds(selection());
   const double c = config_.matching.robust_scale_floor * config_.matching.robust_scale_floor;
-  double sum = 0.0;
+  terms.resize(resampled_.range.size());
   for (std::size_t j = 0; j < resampled_.range.size(); ++j) {
     const float dr = translation_rows_.range[j] - resampled_.range[j];
-    if (bounds.usable(translation_rows_.valid[j], resampled_.flags[j], resampled_.range[j], dr))
-      sum += c / (static_cast<double>(dr) * dr + c);
+    const bool use = bounds.usable(translation_rows_.valid[j], resampled_.flags[j], resampled_.range[j], dr);
+    terms[j] = use ? c / (static_cast<double>(dr) * dr + c) : 0.0;
   }
+}
+
+double PolarScanMatcher::agreement(const Eigen::Vector3d& pose) {
+  agreementTerms(pose, terms_a_);
+  double sum = 0.0;
+  for (const double t : terms_a_) sum += t;
   return sum;
+}
+
+double PolarScanMatcher::agreementContrast(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  agreementTerms(a, terms_a_);
+  agreementTerms(b, terms_b_);
+  const std::size_t n = terms_a_.size();
+  double sum = 0.0, square_sum = 0.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    terms_a_[j] -= terms_b_[j];
+    sum += terms_a_[j];
+    square_sum += terms_a_[j] * terms_a_[j];
+  }
+  if (!(square_sum > 0.0)) return 0.0;
+  const double tau =
+      residualCorrelationTime(terms_a_, static_cast<std::size_t>(std::max(1, config_.preprocessing.median_window)));
+  return sum / std::sqrt(tau * square_sum);
+}
+
+void PolarScanMatcher::settleOrientation(Run& run, const Eigen::Vector3d& guess) {
+  Eigen::Vector3d start = guess;
+  start.z() = run.rival_rotation;
+  Run rival = iterate(start, false, IterationCallback());
+  run.iterations += rival.iterations;
+  rival.iterations = run.iterations;
+  if (rival.failure != PsmFailure::kNone) return;  // the rival does not hold up
+  const MatchQuality quality = evaluate(run);
+  Eigen::Vector3d apart = rival.pose - run.pose;
+  apart.z() = wrapAngle(apart.z());
+  const Eigen::LLT<Eigen::Matrix3d> llt(quality.covariance);
+  if (llt.info() == Eigen::Success && apart.dot(llt.solve(apart)) < kChiSquare3Dof99) return;  // the same pose
+  const double z = agreementContrast(run.pose, rival.pose);
+  if (z > kContrastZ) return;
+  if (z < -kContrastZ) {
+    run = rival;
+    return;
+  }
+  std::ostringstream os;
+  os << "ambiguous orientation: the orientation search's best rotation has a rival at " << run.rival_rotation * 180.0 / M_PI
+     << " deg (mean range difference " << run.rival_gap << " m above the best's, within the margin " << run.rival_margin
+     << " m); the two converge to (" << run.pose.x() << " m, " << run.pose.y() << " m, " << run.pose.z() * 180.0 / M_PI
+     << " deg) and (" << rival.pose.x() << " m, " << rival.pose.y() << " m, " << rival.pose.z() * 180.0 / M_PI
+     << " deg), which the bearings cannot tell apart (paired agreement z = " << z << ", |z| < " << kContrastZ
+     << "); a motion bound (max_motion_rotation) or a closer guess settles it";
+  run.failure = PsmFailure::kAmbiguousOrientation;
+  run.message = os.str();
 }
 
 void PolarScanMatcher::restartAlongWeakDirection(Run& run, MatchQuality& quality) {
@@ -179,12 +242,15 @@ void PolarScanMatcher::restartAlongWeakDirection(Run& run, MatchQuality& quality
   const Eigen::Vector2d weak = eigen.eigenvectors().col(1);  // the largest variance
   double best_score = agreement(run.pose);
   int iterations = run.iterations;
+  std::vector<Eigen::Vector3d> ends{run.pose};
   for (const double side : {1.0, -1.0}) {
     Eigen::Vector3d start = run.pose;
     start.head<2>() += side * m.restart_distance * weak;
-    Run candidate = iterate(start, false, IterationCallback());
+    const Eigen::Vector3d origin = run.pose;
+    Run candidate = iterate(start, false, IterationCallback(), &origin);
     iterations += candidate.iterations;
-    if (candidate.failure != PsmFailure::kNone) continue;
+    if (candidate.failure != PsmFailure::kNone || candidate.returned) continue;
+    ends.push_back(candidate.pose);
     const double score = agreement(candidate.pose);
     if (score > best_score) {
       best_score = score;
@@ -193,10 +259,25 @@ void PolarScanMatcher::restartAlongWeakDirection(Run& run, MatchQuality& quality
   }
   run.iterations = iterations;
   quality = evaluate(run);
+  coverRivalEnds(run.pose, ends, quality);
+}
+
+void PolarScanMatcher::coverRivalEnds(const Eigen::Vector3d& pose, const std::vector<Eigen::Vector3d>& ends,
+                                      MatchQuality& quality) {
+  const Eigen::Matrix3d covariance = quality.covariance;
+  const Eigen::LLT<Eigen::Matrix3d> llt(covariance);
+  if (llt.info() != Eigen::Success) return;
+  for (const Eigen::Vector3d& end : ends) {
+    Eigen::Vector3d apart = end - pose;
+    apart.z() = wrapAngle(apart.z());
+    if (apart.dot(llt.solve(apart)) < kChiSquare3Dof99) continue;  // the same minimum
+    if (agreementContrast(pose, end) > kContrastZ) continue;        // clearly worse
+    quality.covariance += apart * apart.transpose();
+  }
 }
 
 PolarScanMatcher::Run PolarScanMatcher::iterate(const Eigen::Vector3d& start, bool search_orientation,
-                                                const IterationCallback& callback) {
+                                                const IterationCallback& callback, const Eigen::Vector3d* basin) {
   const PsmMatchingConfig& m = config_.matching;
   const std::size_t min_valid = m.min_valid_points;
   const double increment = reference_.geometry.angle_increment;
@@ -209,6 +290,9 @@ PolarScanMatcher::Run PolarScanMatcher::iterate(const Eigen::Vector3d& start, bo
   orientation_options.min_curvature = kMinOrientationCurvature;
   orientation_options.max_error = m.max_error;
   orientation_options.weighting_factor = m.weighting_factor;
+  // A motion bound settles a rival farther from the guess than the robot can turn.
+  if (std::isfinite(m.max_motion_rotation))
+    orientation_options.rival_window = static_cast<long>(std::floor(m.max_motion_rotation / increment));
   Run run;
   run.selection = select;
   const auto fail = [&run](PsmFailure reason, const std::string& message) {
@@ -235,6 +319,12 @@ PolarScanMatcher::Run PolarScanMatcher::iterate(const Eigen::Vector3d& start, bo
         search.window = m.orientation_window;
         step = searchOrientation(reference_masked_, current_masked_, search, orientation_scratch_);
       }
+      if (first_orientation && step.has_rival) {
+        run.has_rival = true;
+        run.rival_rotation = pose.z() + step.rival_shift * increment;
+        run.rival_gap = step.rival_gap;
+        run.rival_margin = step.rival_margin;
+      }
       first_orientation = false;
       if (!step.found) {
         std::ostringstream os;
@@ -252,27 +342,34 @@ PolarScanMatcher::Run PolarScanMatcher::iterate(const Eigen::Vector3d& start, bo
           estimateTranslation(translation_rows_, resampled_, step_select,
                               m.translation_jacobian == PsmTranslationJacobian::kSurfaceNormal, pose.head<2>(),
                               m.singular_ratio);
-      std::ostringstream os;
+      // The messages are built only on failure: constructing a stream costs as much as a translation step.
+      const auto failure = [&](PsmFailure reason, const auto& write) {
+        std::ostringstream os;
+        write(os);
+        fail(reason, os.str());
+      };
       if (step.common < min_valid) {
-        os << "translation step: only " << step.common << " bearings are seen by both scans, at least " << min_valid
-           << " (min_valid_points) are needed";
-        fail(PsmFailure::kTooFewValidBearings, os.str());
+        failure(PsmFailure::kTooFewValidBearings, [&](std::ostream& os) {
+          os << "translation step: only " << step.common << " bearings are seen by both scans, at least " << min_valid
+             << " (min_valid_points) are needed";
+        });
         break;
       }
       if (step.used < min_valid) {
-        os << "diverged: only " << step.used << " of " << step.common << " common bearings agree within max_error "
-           << m.max_error << " m, at least " << min_valid << " are needed";
-        fail(PsmFailure::kDiverged, os.str());
+        failure(PsmFailure::kDiverged, [&](std::ostream& os) {
+          os << "diverged: only " << step.used << " of " << step.common << " common bearings agree within max_error "
+             << m.max_error << " m, at least " << min_valid << " are needed";
+        });
         break;
       }
       if (!(step.condition > 0.0)) {
-        os << "translation step: singular system (no bearing constrains one direction)";
-        fail(PsmFailure::kSingularTranslation, os.str());
+        fail(PsmFailure::kSingularTranslation, "translation step: singular system (no bearing constrains one direction)");
         break;
       }
       if (!step.correction.allFinite() || step.correction.norm() > m.max_error) {
-        os << "diverged: translation step of " << step.correction.norm() << " m exceeds max_error " << m.max_error << " m";
-        fail(PsmFailure::kDiverged, os.str());
+        failure(PsmFailure::kDiverged, [&](std::ostream& os) {
+          os << "diverged: translation step of " << step.correction.norm() << " m exceeds max_error " << m.max_error << " m";
+        });
         break;
       }
       pose.head<2>() += step.correction;
@@ -282,6 +379,11 @@ PolarScanMatcher::Run PolarScanMatcher::iterate(const Eigen::Vector3d& start, bo
     }
     run.iterations = iter + 1;
     if (callback) callback(pose);
+    if (basin && (pose.head<2>() - basin->head<2>()).cwiseAbs().sum() < m.stop_translation &&
+        std::abs(wrapAngle(pose.z() - basin->z())) < m.stop_rotation) {
+      run.returned = true;
+      break;
+    }
     small_in_a_row = (last_translation < m.stop_translation && last_rotation < m.stop_rotation) ? small_in_a_row + 1 : 0;
     if (small_in_a_row >= m.stop_count) {
       run.stopped = true;

@@ -92,9 +92,24 @@ void estimateSurfaceNormals(const PreprocessedScan& reference, const BeamTable& 
   }
 }
 
+double residualCorrelationTime(const std::vector<double>& residuals, std::size_t lags) {
+  const std::size_t n = residuals.size();
+  double energy = 0.0;
+  for (const double r : residuals) energy += r * r;
+  if (!(energy > 0.0)) return 1.0;
+  double tau = 1.0;
+  for (std::size_t k = 1; k <= lags && k < n; ++k) {
+    double lagged = 0.0;
+    for (std::size_t j = k; j < n; ++j) lagged += residuals[j] * residuals[j - k];
+    tau += 2.0 * std::max(0.0, lagged / energy);
+  }
+  return tau;
+}
+
 MatchQuality evaluateMatch(const TranslationRows& rows, const ResampledScan& current, const Eigen::Vector3d& pose,
-                           const ResidualSelection& selection, double sigma_floor) {
+                           const ResidualSelection& selection, double sigma_floor, std::size_t correlation_lags) {
   MatchQuality quality;
+  std::vector<double> weighted_residuals(rows.range.size(), 0.0);
   // Branch-free over all beams (unused ones get weight 0) so that the loop vectorises.
   const ResidualBounds bounds(selection);
   const double c = selection.weighting_factor;
@@ -112,6 +127,7 @@ MatchQuality evaluateMatch(const TranslationRows& rows, const ResampledScan& cur
     const double w = c / (static_cast<double>(d) * d + c) * (use ? 1.0 : 0.0);
     weight_sum += w;
     weighted_sq += w * d * d;
+    weighted_residuals[j] = std::sqrt(w) * d;
     normal_rows += use & (rows.normal_row[j] != 0.0);
     const double wn = w * rows.normal_row[j];
     const double lever_x = rows.px[j] - pose.x(), lever_y = rows.py[j] - pose.y();
@@ -129,7 +145,8 @@ MatchQuality evaluateMatch(const TranslationRows& rows, const ResampledScan& cur
   quality.translation_condition = eigenvalueRatio(information.s00, information.s01, information.s11);
   if (rows_used < 3) return quality;
   const double dof = static_cast<double>(quality.used) / std::max(1.0, static_cast<double>(quality.used) - 3.0);
-  const double sigma2 = std::max(sigma_floor * sigma_floor, dof * weighted_sq / weight_sum);
+  quality.correlation_time = residualCorrelationTime(weighted_residuals, correlation_lags);
+  const double sigma2 = std::max(sigma_floor * sigma_floor, quality.correlation_time * dof * weighted_sq / weight_sum);
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(information.matrix());
   const double largest = eig.eigenvalues().maxCoeff();
   if (!(largest > 0.0)) return quality;
@@ -140,10 +157,11 @@ MatchQuality evaluateMatch(const TranslationRows& rows, const ResampledScan& cur
 
 MatchQuality evaluateMatch(const PreprocessedScan& reference, const BeamTable& reference_beams,
                            const std::vector<Eigen::Vector2f>& normals, const ResampledScan& current,
-                           const Eigen::Vector3d& pose, const ResidualSelection& selection, double sigma_floor) {
+                           const Eigen::Vector3d& pose, const ResidualSelection& selection, double sigma_floor,
+                           std::size_t correlation_lags) {
   TranslationRows rows;
   rows.build(reference, reference_beams, &normals);
-  return evaluateMatch(rows, current, pose, selection, sigma_floor);
+  return evaluateMatch(rows, current, pose, selection, sigma_floor, correlation_lags);
 }
 
 }  // namespace polarscan

@@ -12,9 +12,13 @@ namespace {
 constexpr long kCoarseBearings = 256;
 constexpr long kCoarseShiftsPerStride = 8;
 
-/** \brief Sum of |cur[i] - ref[i + d]| and count over the bearings usable in both.
+/** \brief Two-sided 99 % quantile of the standard normal: the z of the rival margin. */
+constexpr double kRivalZ = 2.576;
+
+/** \brief Sum of |cur[i] - ref[i + d]|, of its square and count over the bearings usable in both.
   * (This file is compiled with reassociable float math so that these sums vectorise.) */
-void shiftError(const MaskedRanges& reference, const MaskedRanges& current, long d, float& sum, float& count) {
+void shiftError(const MaskedRanges& reference, const MaskedRanges& current, long d, float& sum, float& square_sum,
+                float& count) {
   const long n = static_cast<long>(reference.range.size());
   const long lo = d < 0 ? -d : 0;
   const long hi = d > 0 ? n - d : n;
@@ -22,30 +26,61 @@ void shiftError(const MaskedRanges& reference, const MaskedRanges& current, long
   const float* cm = current.mask.data();
   const float* rr = reference.range.data() + d;
   const float* rm = reference.mask.data() + d;
-  float s = 0.0f, c = 0.0f;
+  float s = 0.0f, s2 = 0.0f, c = 0.0f;
   for (long i = lo; i < hi; ++i) {
     const float m = cm[i] * rm[i];
-    s += m * std::abs(cr[i] - rr[i]);
+    const float e = m * std::abs(cr[i] - rr[i]);
+    s += e;
+    s2 += e * e;
     c += m;
   }
   sum = s;
+  square_sum = s2;
   count = c;
 }
 
 /** \brief The best shift d in [from, to] of arrays holding every `scale`-th bearing; e(d) is stored in
-  * errors[d * scale + w] and counts as scale times its bearings. Returns the index into errors, or -1. */
+  * errors[d * scale + w], its standard error in standard_errors[d * scale + w], and it counts as scale times
+  * its bearings. Returns the index into errors, or -1. */
 long bestShift(const MaskedRanges& reference, const MaskedRanges& current, long from, long to, long scale, long w,
-               std::size_t min_common, std::vector<double>& errors) {
+               std::size_t min_common, std::vector<double>& errors, std::vector<double>& standard_errors) {
   long best = -1;
   for (long d = from; d <= to; ++d) {
-    float sum = 0.0f, count = 0.0f;
-    shiftError(reference, current, d, sum, count);
+    float sum = 0.0f, square_sum = 0.0f, count = 0.0f;
+    shiftError(reference, current, d, sum, square_sum, count);
     if (count <= 0.0f || count * static_cast<float>(scale) < static_cast<float>(min_common)) continue;
     const std::size_t k = static_cast<std::size_t>(d * scale + w);
-    errors[k] = static_cast<double>(sum) / static_cast<double>(count);
+    const double n = static_cast<double>(count), mean = static_cast<double>(sum) / n;
+    errors[k] = mean;
+    standard_errors[k] = std::sqrt(std::max(0.0, static_cast<double>(square_sum) / n - mean * mean) / n);
     if (best < 0 || errors[k] < errors[static_cast<std::size_t>(best)]) best = static_cast<long>(k);
   }
   return best;
+}
+
+/** \brief The rival of `best` among the shifts errors[k], k = best mod step (those searched), at most
+  * rival_window from `centre` (shift 0): see searchOrientation. Fills out's rival fields. */
+void findRival(const std::vector<double>& errors, const std::vector<double>& standard_errors, long best, long step,
+               long centre, long rival_window, OrientationStep& out) {
+  const long size = static_cast<long>(errors.size());
+  const auto e = [&](long k) { return errors[static_cast<std::size_t>(k)]; };
+  const auto se = [&](long k) { return standard_errors[static_cast<std::size_t>(k)]; };
+  for (long k = best % step; k < size; k += step) {
+    if (k == best || !std::isfinite(e(k)) || std::abs(k - centre) > rival_window) continue;
+    const bool minimum = (k - step < 0 || !(e(k - step) < e(k))) && (k + step >= size || !(e(k + step) < e(k)));
+    if (!minimum) continue;
+    const double margin = kRivalZ * std::hypot(se(best), se(k));
+    const double gap = e(k) - e(best);
+    if (!(gap < margin) || (out.has_rival && gap >= out.rival_gap)) continue;
+    double ridge = -std::numeric_limits<double>::infinity();  // a shift without overlap between: separated
+    for (long j = std::min(k, best) + step; j < std::max(k, best); j += step)
+      ridge = std::max(ridge, std::isfinite(e(j)) ? e(j) : std::numeric_limits<double>::infinity());
+    if (!(ridge - e(k) > margin)) continue;  // the same basin as the best
+    out.has_rival = true;
+    out.rival_shift = static_cast<double>(k);  // an index here; searchOrientation makes it a shift
+    out.rival_gap = gap;
+    out.rival_margin = margin;
+  }
 }
 
 /** \brief Every `stride`-th bearing of `in`. */
@@ -106,26 +141,31 @@ OrientationStep searchOrientation(const MaskedRanges& reference, const MaskedRan
   const long n = static_cast<long>(reference.range.size());
   const long w = std::min<long>(options.window, n - 1);
   std::vector<double>& errors = scratch.errors;
+  std::vector<double>& standard_errors = scratch.standard_errors;
   errors.assign(static_cast<std::size_t>(2 * w + 1), std::numeric_limits<double>::infinity());
+  standard_errors.assign(errors.size(), 0.0);
   // Wide windows on fine grids: first every stride-th shift on every stride-th bearing, then every
   // shift and bearing within one stride of the coarse minimum.
   const long stride = std::max(1L, std::min(w / kCoarseShiftsPerStride, n / kCoarseBearings));
   long best = -1;
   if (stride == 1) {
-    best = bestShift(reference, current, -w, w, 1, w, options.min_common, errors);
+    best = bestShift(reference, current, -w, w, 1, w, options.min_common, errors, standard_errors);
+    if (best >= 0) findRival(errors, standard_errors, best, 1, w, options.rival_window, step);
   } else {
     decimate(reference, stride, scratch.coarse_reference);
     decimate(current, stride, scratch.coarse_current);
     const long coarse = bestShift(scratch.coarse_reference, scratch.coarse_current, -w / stride, w / stride, stride, w,
-                                  options.min_common, errors);
+                                  options.min_common, errors, standard_errors);
     if (coarse >= 0) {
+      findRival(errors, standard_errors, coarse, stride, w, options.rival_window, step);
       const long centre = coarse - w;
       std::fill(errors.begin(), errors.end(), std::numeric_limits<double>::infinity());
       best = bestShift(reference, current, std::max(-w, centre - stride), std::min(w, centre + stride), 1, w,
-                       options.min_common, errors);
+                       options.min_common, errors, standard_errors);
     }
   }
   if (best < 0) return step;
+  if (step.has_rival) step.rival_shift -= static_cast<double>(w);
   step.found = true;
   step.error = errors[static_cast<std::size_t>(best)];
   step.shift = static_cast<double>(best - w);

@@ -12,6 +12,7 @@ const char* psmFailureName(PsmFailure failure) {
     case PsmFailure::kDiverged: return "diverged";
     case PsmFailure::kMaxIterations: return "max-iterations";
     case PsmFailure::kOutsideMotionBound: return "outside-motion-bound";
+    case PsmFailure::kAmbiguousOrientation: return "ambiguous-orientation";
   }
   return "unknown";
 }

@@ -64,17 +64,20 @@ void TranslationRows::build(const PreprocessedScan& reference, const BeamTable& 
 }
 
 double robustResidualScale(const TranslationRows& rows, const ResampledScan& current,
-                           const ResidualSelection& selection, std::vector<float>& scratch) {
+                           const ResidualSelection& selection, std::vector<float>& scratch, float at_most) {
   const ResidualBounds bounds(selection);
   const std::size_t n = rows.range.size();
   scratch.resize(n);
-  std::size_t used = 0;
+  std::size_t used = 0, small = 0;
   for (std::size_t j = 0; j < n; ++j) {  // branch-free compaction of the usable |dr|
     const float dr = rows.range[j] - current.range[j];
     scratch[used] = std::abs(dr);
-    used += bounds.usable(rows.valid[j], current.flags[j], current.range[j], dr);
+    const bool use = bounds.usable(rows.valid[j], current.flags[j], current.range[j], dr);
+    used += use;
+    small += use & (std::abs(dr) <= at_most);
   }
   if (used == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (small > used / 2) return 1.4826 * static_cast<double>(at_most);  // the median (index used / 2) is <= at_most
   const auto middle = scratch.begin() + static_cast<long>(used / 2);
   std::nth_element(scratch.begin(), middle, scratch.begin() + static_cast<long>(used));
   return 1.4826 * static_cast<double>(*middle);

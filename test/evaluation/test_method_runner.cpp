@@ -52,7 +52,8 @@ TEST_P(RunnerOnStaticRoom, RecoversASmallMotion) {
   EXPECT_LT(e.translation, 0.05) << GetParam() << " pose " << out.pose.transpose();
   EXPECT_LT(e.rotation, 1.0 * M_PI / 180.0) << GetParam() << " pose " << out.pose.transpose();
   EXPECT_GT(out.iterations, 0);
-  if (runner.getMethod().restore)
+  // Restoration time: the paper's restoration of both scans, or the detection (and removal) of +moved.
+  if (runner.getMethod().restore || runner.getMethod().targets == TargetSource::kMoved)
     EXPECT_GT(out.restore_us, 0.0);
   else
     EXPECT_EQ(out.restore_us, 0.0);
@@ -60,7 +61,7 @@ TEST_P(RunnerOnStaticRoom, RecoversASmallMotion) {
 
 INSTANTIATE_TEST_SUITE_P(Methods, RunnerOnStaticRoom,
                          ::testing::Values("psm", "psm+linear", "psm+cartesian", "icp", "icp2d", "ndt2d",
-                                           "icp+linear"));
+                                           "icp+linear", "psm+moved", "psm+linear+moved"));
 
 TEST(MethodRunner, GuessIsUsed) {
   // A motion too large for ICP from zero succeeds from a guess near the truth.

@@ -29,9 +29,11 @@ struct MatchOutcome {
   bool converged = false;
   /** \brief Iterations the matcher ran. */
   int iterations = 0;
-  /** \brief Wall time of the matcher alone (setup, alignment) [us]. */
+  /** \brief Wall time of the matcher alone (setup, alignment; for `+moved` methods every match and rematch of
+    * the pipeline) [us]. */
   double match_us = 0.0;
-  /** \brief Wall time restoring both scans [us]; 0 without restoration. */
+  /** \brief Wall time restoring both scans [us]: the paper's restoration of each scan, or for `+moved` methods
+    * detecting the moved returns in both scans and removing or restoring them (all rounds); 0 otherwise. */
   double restore_us = 0.0;
   /** \brief Why the match failed; empty when it converged. */
   std::string reason;

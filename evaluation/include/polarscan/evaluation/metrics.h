@@ -7,6 +7,7 @@
 
 #include <polarscan/common/angle.h>
 #include <polarscan/evaluation/method_runner.h>
+#include <polarscan/registration/psm_covariance.h>
 
 namespace polarscan {
 namespace evaluation {
@@ -50,7 +51,12 @@ struct PairResult {
   PoseError effectiveError() const { return poseError(effectivePose(), truth); }
   /** \brief Converged and matchError() within `threshold`. */
   bool succeeded(const SuccessThreshold& threshold) const;
+  /** \brief Squared Mahalanobis distance e^T Sigma^-1 e of the matcher's own error e = (x, y, wrapped theta)
+    * of outcome.pose minus truth under outcome.covariance [dimensionless; chi-square with 3 dof when the
+    * covariance holds the error]; NaN when the covariance is not finite or not positive definite. */
+  double mahalanobisSquared() const;
 };
+
 
 /** \brief The guess-only result: pose = guess, converged, no time. The floor every matcher must beat. */
 PairResult guessOnlyResult(const std::string& id, const std::string& family, const Eigen::Vector3d& guess,
@@ -73,6 +79,15 @@ struct Summary {
   double std_rotation = 0.0;         ///< [rad]
   double median_match_us = 0.0;
   double median_restore_us = 0.0;
+  /** \brief Converged matches whose error exceeds the first threshold (5 cm / 1 deg): wrong answers the
+    * matcher did not flag. */
+  std::size_t converged_wrong = 0;
+  /** \brief Converged matches with a covariance (PSM, the robust pipeline), over which the next two run. */
+  std::size_t with_covariance = 0;
+  /** \brief Mean squared Mahalanobis distance of their errors, the NEES (3 when consistent); NaN for none. */
+  double mean_nees = 0.0;
+  /** \brief Of them, those outside their own 99 % ellipsoid (squared distance > polarscan::kChiSquare3Dof99). */
+  std::size_t outside_99 = 0;
 };
 
 /** \brief Summarises `results` (all of one method) under `thresholds`; an empty set gives zeros. */

@@ -64,20 +64,45 @@ class PolarScanMatcher {
     std::string message;
     int iterations = 0;
     bool stopped = false;
+    /** \brief The run came back to the `basin` pose of iterate() and was ended there. */
+    bool returned = false;
     /** \brief The selection (robust weights) of the last translation step. */
     ResidualSelection selection;
+    /** \brief The first orientation search found a rival rotation (OrientationStep::has_rival). */
+    bool has_rival = false;
+    /** \brief That rotation [rad], and its gap and margin in the search's mean error [m]. */
+    double rival_rotation = 0.0, rival_gap = 0.0, rival_margin = 0.0;
   };
   /** \brief Iterations from `start`, beginning with the orientation search when `search_orientation`;
-    * the run's angle is wrapped to (-pi, pi]. */
-  Run iterate(const Eigen::Vector3d& start, bool search_orientation, const IterationCallback& callback);
+    * the run's angle is wrapped to (-pi, pi]. With `basin`, the run ends (returned) as soon as it comes
+    * within the stop rule's bounds of that pose: it is falling back into that minimum. */
+  Run iterate(const Eigen::Vector3d& start, bool search_orientation, const IterationCallback& callback,
+              const Eigen::Vector3d* basin = nullptr);
   /** \brief Evaluates the match at the run's pose. */
   MatchQuality evaluate(const Run& run);
   /** \brief Protection against a neighbouring minimum of repeated structure: reruns from the pose moved
-    * +-restart_distance along the least constrained direction and keeps the run with the largest agreement. */
+    * +-restart_distance along the least constrained direction and keeps the run with the largest agreement;
+    * the covariance then covers the other ends (coverRivalEnds). */
   void restartAlongWeakDirection(Run& run, MatchQuality& quality);
+  /** \brief The covariance opens to the ends of the other runs that could as well be the answer: every
+    * pose of `ends` outside the 99 % ellipsoid of `pose` that agreementContrast() does not rank below it at
+    * 99 % adds (end - pose)(end - pose)^T (a corridor's neighbouring minima along its axis). */
+  void coverRivalEnds(const Eigen::Vector3d& pose, const std::vector<Eigen::Vector3d>& ends, MatchQuality& quality);
+  /** \brief A rival of the first orientation search within the motion bound: the match is run from the
+    * rival rotation too. The better run is kept when agreementContrast() orders the two at 99 %; when it
+    * cannot and they end at different poses, the match fails (kAmbiguousOrientation). */
+  void settleOrientation(Run& run, const Eigen::Vector3d& guess);
   /** \brief Sum over the usable bearings of s^2 / (dr^2 + s^2), s = robust_scale_floor: how many bearings
     * agree at `pose` (a robust likelihood; larger is better). */
   double agreement(const Eigen::Vector3d& pose);
+  /** \brief The terms of agreement() per reference bearing (0 where unusable). */
+  void agreementTerms(const Eigen::Vector3d& pose, std::vector<double>& terms);
+  /** \brief Paired comparison of two poses on the same reference bearings: z = D / sqrt(tau V) with
+    * D = sum_j (a_j - b_j) of their agreement terms, V = sum_j (a_j - b_j)^2 and tau = 1 + 2 sum_k rho_k the
+    * correlation time of the differences along the scan (lags 1 to median_window: neighbouring bearings
+    * share filtered readings and surfaces). z > 2.576: `a` agrees better at 99 % (two-sided); 0 when
+    * V = 0. */
+  double agreementContrast(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
   void prepareReference();
   void projectAndResample(const Eigen::Vector3d& pose);
   ResidualSelection selection() const;
@@ -106,6 +131,7 @@ class PolarScanMatcher {
   MaskedRanges current_masked_;
   OrientationScratch orientation_scratch_;
   std::vector<float> residual_scratch_;
+  std::vector<double> terms_a_, terms_b_;
 };
 
 }  // namespace polarscan

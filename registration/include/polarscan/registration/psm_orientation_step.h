@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include <polarscan/registration/polar_preprocessing.h>
@@ -30,6 +31,9 @@ struct OrientationSearchOptions {
   double min_curvature = 1e-4;       ///< [m] kParabola: smallest curvature e(d-1) + e(d+1) - 2 e(d) refined
   double max_error = 1.0;            ///< [m] kLeastSquares: larger differences are left out
   double weighting_factor = 0.49;    ///< [m^2] kLeastSquares: C of the weights C / (dr^2 + C)
+  /** \brief Rivals farther than this from the searched centre are not reported [beams]; default: any (a
+    * motion bound narrows it to the rotation the robot can make). */
+  long rival_window = std::numeric_limits<long>::max();
 };
 
 /** \brief Result of the orientation search (psm-reference.md, One iteration 3). */
@@ -42,11 +46,20 @@ struct OrientationStep {
   bool at_edge = false;
   /** \brief Mean |r_cur[i] - r_ref[i + d]| at the best whole shift d [m]. */
   double error = 0.0;
+  /** \brief A second, distinct minimum of e(d) that the data cannot tell from the best (see
+    * searchOrientation): true when one was found. */
+  bool has_rival = false;
+  /** \brief The rival's whole shift [beams of the reference grid]; 0 without one. */
+  double rival_shift = 0.0;
+  /** \brief e at the rival minus e at the best shift [m], and the margin it was within [m]. */
+  double rival_gap = 0.0, rival_margin = 0.0;
 };
 
 /** \brief Buffers of the orientation search, kept between calls. */
 struct OrientationScratch {
   std::vector<double> errors;
+  /** \brief Per shift: the standard error of e(d), sd(|dr|) / sqrt(common bearings) [m]. */
+  std::vector<double> standard_errors;
   MaskedRanges coarse_reference;
   MaskedRanges coarse_current;
 };
@@ -57,6 +70,11 @@ struct OrientationScratch {
   * Windows wider than 8 strides on grids of more than 512 beams are searched coarse to fine: every
   * stride-th shift on every stride-th bearing (stride = min(window / 8, beams / 256)), then every shift
   * within one stride of the coarse minimum on all bearings.
+  *
+  * Rivals: a local minimum d2 of e (on the coarse shifts when searched coarse to fine) is a rival of the best
+  * shift d1 when the data cannot order them, e(d2) - e(d1) < m, yet a ridge separates them, max e between
+  * them - e(d2) > m, with m = z sqrt(se(d1)^2 + se(d2)^2), se the standard error of each mean and z = 2.576
+  * (99 %, two-sided). The nearest-scoring rival is reported.
   */
 OrientationStep searchOrientation(const MaskedRanges& reference, const MaskedRanges& current,
                                   const OrientationSearchOptions& options, OrientationScratch& scratch);

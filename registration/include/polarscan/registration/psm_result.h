@@ -17,6 +17,7 @@ enum class PsmFailure {
   kDiverged,              ///< fewer than min_valid_points bearings agree within max_error, or a step exceeded it
   kMaxIterations,         ///< the stop rule did not hold within max_iterations (only with failure_after_max_iterations)
   kOutsideMotionBound,    ///< the match ended farther from the guess than max_motion_translation / _rotation
+  kAmbiguousOrientation,  ///< two rotations of the orientation search fit equally well, at different poses
 };
 
 /** \brief Short name of a failure ("none", "invalid-input", ...), stable for logs and JSON. */

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -97,9 +98,13 @@ struct TranslationRows {
 
 /** \brief Robust scale of the range residuals: 1.4826 median |r_ref - r_cur| over the bearings `selection`
   * lets a translation step use [m] (the standard deviation for Gaussian residuals, unmoved by up to half of
-  * them being outliers); NaN when no bearing is usable. `scratch` is a reused buffer. */
+  * them being outliers); NaN when no bearing is usable. `scratch` is a reused buffer. When more than half of
+  * the usable |dr| are at most `at_most` [m], the median is not selected and 1.4826 at_most is returned
+  * instead: an upper bound, so a caller that clamps the scale from below at that value or more gets the same
+  * result without the selection (a converged match, whose residuals are its noise). */
 double robustResidualScale(const TranslationRows& rows, const ResampledScan& current,
-                           const ResidualSelection& selection, std::vector<float>& scratch);
+                           const ResidualSelection& selection, std::vector<float>& scratch,
+                           float at_most = -std::numeric_limits<float>::infinity());
 
 /** \brief estimateTranslation on prebuilt rows: the normal rows (with the rotation column about
   * `position`) when `use_normals` and the rows have them, else Eq. (4)'s bearing rows. When the translation

@@ -114,6 +114,9 @@ class RobustScanMatching : public pcl::Registration<PointSource, PointTarget, fl
   const MovedReturns& getTargetMovedReturns() const { return target_moved_; }
   /** \brief Rematches run (0: nothing moved, the first match stands). */
   int getRematchCount() const { return rematches_; }
+  /** \brief Wall time of the last align() spent detecting the moved returns and removing or restoring them,
+    * both scans, all rounds [us]; the rest of align() is the matcher's. */
+  double getCleaningMicroseconds() const { return cleaning_us_; }
   /** \brief Covariance of (x, y, theta) of the final match (the matcher's, or the fallback sigmas). */
   const Eigen::Matrix3d& getCovariance() const { return covariance_; }
   /** \brief The restoration of each scan in the last round (kRestore only): segments, targets, runs. */
@@ -171,6 +174,7 @@ class RobustScanMatching : public pcl::Registration<PointSource, PointTarget, fl
   Eigen::Matrix3d covariance_ = Eigen::Matrix3d::Identity();
   std::string failure_;
   int rematches_ = 0;
+  double cleaning_us_ = 0.0;
 
  public:
   PCL_MAKE_ALIGNED_OPERATOR_NEW

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -142,6 +143,7 @@ void RobustScanMatching<PointSource, PointTarget>::computeTransformation(PointCl
   nr_iterations_ = 0;
   failure_.clear();
   rematches_ = 0;
+  cleaning_us_ = 0.0;
   source_moved_ = MovedReturns();
   target_moved_ = MovedReturns();
   clean_source_->clear();
@@ -172,6 +174,10 @@ void RobustScanMatching<PointSource, PointTarget>::computeTransformation(PointCl
                            0.1 * config_.detection.min_margin)
         break;
       detected_at = pose_;
+      const auto cleaning_start = std::chrono::steady_clock::now();
+      const auto cleaningDone = [&]() {
+        cleaning_us_ += std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - cleaning_start).count();
+      };
       const MovedReturns target_moved = detector_.detect(target_scan_, source_scan_, pose_, covariance_);
       const MovedReturns source_moved =
           detector_.detect(source_scan_, target_scan_, inversePlanarPose(pose_), covariance_);
@@ -181,11 +187,15 @@ void RobustScanMatching<PointSource, PointTarget>::computeTransformation(PointCl
           if (a.targets[k].first != b.targets[k].first || a.targets[k].last != b.targets[k].last) return false;
         return true;
       };
-      if (same(target_moved, target_moved_) && same(source_moved, source_moved_)) break;  // incl. nothing moved
+      if (same(target_moved, target_moved_) && same(source_moved, source_moved_)) {  // incl. nothing moved
+        cleaningDone();
+        break;
+      }
       target_moved_ = target_moved;
       source_moved_ = source_moved;
       clean(target_scan_, target_moved_, target_restorer_, *clean_target_);
       clean(source_scan_, source_moved_, source_restorer_, *clean_source_);
+      cleaningDone();
       ++rematches_;
       if (runMatcher(clean_source_, clean_target_, pose_, reason)) {
         converged_ = true;
