@@ -278,6 +278,10 @@ std::vector<Parameter> buildPsm() {
                    [](double v, const MatcherConfig&) { return v >= 0.0; }));
   t.push_back(real(base("psm", "normal_span", "m", "> 0", "span of the neighbours a reference normal is fitted to"),
                    [](auto& c) -> auto& { return c.psm.matching.normal_span; }, positive));
+  t.push_back(real(base("psm", "residual_correlation_span", "rad", ">= 0",
+                        "angle over which neighbouring residuals share errors (the covariance's correlation time)"),
+                   [](auto& c) -> auto& { return c.psm.matching.residual_correlation_span; },
+                   [](double v, const MatcherConfig&) { return v >= 0.0; }));
   return t;
 }
 

@@ -165,11 +165,16 @@ PsmResult PolarScanMatcher::match(const PolarScan& current, const Eigen::Vector3
   return result;
 }
 
+std::size_t PolarScanMatcher::correlationLags() const {
+  // At least the median filter's window less one, plus one for the resampling between beams.
+  const double span = config_.matching.residual_correlation_span / reference_.geometry.angle_increment;
+  return static_cast<std::size_t>(std::max(static_cast<double>(config_.preprocessing.median_window), std::round(span)));
+}
+
 MatchQuality PolarScanMatcher::evaluate(const Run& run) {
   projectAndResample(run.pose);
-  // Lags: the median filter's window less one, plus one for the resampling between beams.
   return evaluateMatch(translation_rows_, resampled_, run.pose, run.selection, config_.matching.residual_sigma_floor,
-                       static_cast<std::size_t>(config_.preprocessing.median_window));
+                       correlationLags());
 }
 
 void PolarScanMatcher::agreementTerms(const Eigen::Vector3d& pose, std::vector<double>& terms) {
@@ -191,7 +196,7 @@ double PolarScanMatcher::agreement(const Eigen::Vector3d& pose) {
   return sum;
 }
 
-double PolarScanMatcher::agreementContrast(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+double PolarScanMatcher::agreementContrast(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double tau) {
   agreementTerms(a, terms_a_);
   agreementTerms(b, terms_b_);
   const std::size_t n = terms_a_.size();
@@ -202,8 +207,6 @@ double PolarScanMatcher::agreementContrast(const Eigen::Vector3d& a, const Eigen
     square_sum += terms_a_[j] * terms_a_[j];
   }
   if (!(square_sum > 0.0)) return 0.0;
-  const double tau =
-      residualCorrelationTime(terms_a_, static_cast<std::size_t>(std::max(1, config_.preprocessing.median_window)));
   return sum / std::sqrt(tau * square_sum);
 }
 
@@ -214,12 +217,16 @@ void PolarScanMatcher::settleOrientation(Run& run, const Eigen::Vector3d& guess)
   run.iterations += rival.iterations;
   rival.iterations = run.iterations;
   if (rival.failure != PsmFailure::kNone) return;  // the rival does not hold up
+  const PsmMatchingConfig& m = config_.matching;
+  if ((rival.pose.head<2>() - guess.head<2>()).norm() > m.max_motion_translation ||
+      std::abs(wrapAngle(rival.pose.z() - guess.z())) > m.max_motion_rotation)
+    return;  // the motion bound settles it
   const MatchQuality quality = evaluate(run);
   Eigen::Vector3d apart = rival.pose - run.pose;
   apart.z() = wrapAngle(apart.z());
   const Eigen::LLT<Eigen::Matrix3d> llt(quality.covariance);
   if (llt.info() == Eigen::Success && apart.dot(llt.solve(apart)) < kChiSquare3Dof99) return;  // the same pose
-  const double z = agreementContrast(run.pose, rival.pose);
+  const double z = agreementContrast(run.pose, rival.pose, quality.correlation_time);
   if (z > kContrastZ) return;
   if (z < -kContrastZ) {
     run = rival;
@@ -271,7 +278,7 @@ void PolarScanMatcher::coverRivalEnds(const Eigen::Vector3d& pose, const std::ve
     Eigen::Vector3d apart = end - pose;
     apart.z() = wrapAngle(apart.z());
     if (apart.dot(llt.solve(apart)) < kChiSquare3Dof99) continue;  // the same minimum
-    if (agreementContrast(pose, end) > kContrastZ) continue;        // clearly worse
+    if (agreementContrast(pose, end, quality.correlation_time) > kContrastZ) continue;  // clearly worse
     quality.covariance += apart * apart.transpose();
   }
 }
@@ -290,9 +297,11 @@ PolarScanMatcher::Run PolarScanMatcher::iterate(const Eigen::Vector3d& start, bo
   orientation_options.min_curvature = kMinOrientationCurvature;
   orientation_options.max_error = m.max_error;
   orientation_options.weighting_factor = m.weighting_factor;
-  // A motion bound settles a rival farther from the guess than the robot can turn.
-  if (std::isfinite(m.max_motion_rotation))
-    orientation_options.rival_window = static_cast<long>(std::floor(m.max_motion_rotation / increment));
+  // A motion bound keeps the first search, and so its peaks and their rivals, within what the robot can turn.
+  const int first_window =
+      std::isfinite(m.max_motion_rotation)
+          ? std::max(1, std::min(m.orientation_window, static_cast<int>(std::floor(m.max_motion_rotation / increment))))
+          : m.orientation_window;
   Run run;
   run.selection = select;
   const auto fail = [&run](PsmFailure reason, const std::string& message) {
@@ -313,10 +322,10 @@ PolarScanMatcher::Run PolarScanMatcher::iterate(const Eigen::Vector3d& start, bo
     if (iter % 2 == 0 && (alternate ? search_orientation || iter > 0 : first_orientation)) {
       fillMasked(resampled_.range, [this](std::size_t j) { return resampled_.flags[j] == 0; }, current_masked_);
       OrientationSearchOptions search = orientation_options;
-      search.window = first_orientation ? m.orientation_window : m.orientation_refine_window;
+      search.window = first_orientation ? first_window : std::min(first_window, m.orientation_refine_window);
       OrientationStep step = searchOrientation(reference_masked_, current_masked_, search, orientation_scratch_);
-      if (step.found && step.at_edge && search.window < m.orientation_window) {
-        search.window = m.orientation_window;
+      if (step.found && step.at_edge && search.window < first_window) {
+        search.window = first_window;
         step = searchOrientation(reference_masked_, current_masked_, search, orientation_scratch_);
       }
       if (first_orientation && step.has_rival) {

@@ -128,6 +128,8 @@ void validatePsmConfig(const PsmConfig& config) {
   require(m.singular_ratio >= 0.0 && m.singular_ratio < 1.0, "singular_ratio", "[0, 1)", m.singular_ratio);
   require(m.residual_sigma_floor >= 0.0, "residual_sigma_floor", ">= 0", m.residual_sigma_floor);
   require(m.normal_span > 0.0, "normal_span", "> 0", m.normal_span);
+  require(m.residual_correlation_span >= 0.0 && std::isfinite(m.residual_correlation_span), "residual_correlation_span",
+          ">= 0", m.residual_correlation_span);
 }
 
 }  // namespace polarscan

@@ -58,15 +58,15 @@ long bestShift(const MaskedRanges& reference, const MaskedRanges& current, long 
   return best;
 }
 
-/** \brief The rival of `best` among the shifts errors[k], k = best mod step (those searched), at most
-  * rival_window from `centre` (shift 0): see searchOrientation. Fills out's rival fields. */
+/** \brief The rival of `best` among the shifts errors[k], k = best mod step (those searched): see
+  * searchOrientation. Fills out's rival fields. */
 void findRival(const std::vector<double>& errors, const std::vector<double>& standard_errors, long best, long step,
-               long centre, long rival_window, OrientationStep& out) {
+               OrientationStep& out) {
   const long size = static_cast<long>(errors.size());
   const auto e = [&](long k) { return errors[static_cast<std::size_t>(k)]; };
   const auto se = [&](long k) { return standard_errors[static_cast<std::size_t>(k)]; };
   for (long k = best % step; k < size; k += step) {
-    if (k == best || !std::isfinite(e(k)) || std::abs(k - centre) > rival_window) continue;
+    if (k == best || !std::isfinite(e(k))) continue;
     const bool minimum = (k - step < 0 || !(e(k - step) < e(k))) && (k + step >= size || !(e(k + step) < e(k)));
     if (!minimum) continue;
     const double margin = kRivalZ * std::hypot(se(best), se(k));
@@ -150,14 +150,14 @@ OrientationStep searchOrientation(const MaskedRanges& reference, const MaskedRan
   long best = -1;
   if (stride == 1) {
     best = bestShift(reference, current, -w, w, 1, w, options.min_common, errors, standard_errors);
-    if (best >= 0) findRival(errors, standard_errors, best, 1, w, options.rival_window, step);
+    if (best >= 0) findRival(errors, standard_errors, best, 1, step);
   } else {
     decimate(reference, stride, scratch.coarse_reference);
     decimate(current, stride, scratch.coarse_current);
     const long coarse = bestShift(scratch.coarse_reference, scratch.coarse_current, -w / stride, w / stride, stride, w,
                                   options.min_common, errors, standard_errors);
     if (coarse >= 0) {
-      findRival(errors, standard_errors, coarse, stride, w, options.rival_window, step);
+      findRival(errors, standard_errors, coarse, stride, step);
       const long centre = coarse - w;
       std::fill(errors.begin(), errors.end(), std::numeric_limits<double>::infinity());
       best = bestShift(reference, current, std::max(-w, centre - stride), std::min(w, centre + stride), 1, w,

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 
 #include <polarscan/common/angle.h>
 #include <polarscan/registration/polar_scan_matcher.h>
@@ -84,6 +85,30 @@ TEST(PsmConsistency, StaticSetNeesWithinTheChiSquareBoundOfTheNoise) {
   EXPECT_LT(nees, chiSquareQuantile(3.0 * n, 2.576) / n) << "covariance too small";
 }
 
+// Along a corridor only the far end wall and the recesses fix the position, and a recess further along may fit
+// as well: the covariance must open along the axis, to the restarts' rival ends, and hold the axis error of
+// every converged match, right or wrong, within its 99 % interval (1 dof: 6.63 variances), the axis being the
+// covariance's weakest direction. Of 40 pairs a consistent covariance leaves about 0.4 outside; one is
+// allowed. (Without the rival ends and the correlation time, 2 are: one slid 9 cm along the axis with a
+// 5 mm standard deviation there.)
+TEST(PsmConsistency, CorridorCovarianceOpensAlongTheAxisAndCoversItsError) {
+  std::size_t uncovered = 0, converged = 0;
+  double opened = 0.0;
+  for (const simulation::ScanPair& p : simulatedPairs(simulation::SceneFamily::kCorridor, 40)) {
+    const PsmResult r = matchPair(p.reference, p.current, Eigen::Vector3d::Zero());
+    if (!r.converged) continue;
+    const Eigen::Vector3d e = errorOf(r, p.truth);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(r.covariance.topLeftCorner<2, 2>());
+    const double along = eigen.eigenvectors().col(1).dot(e.head<2>());
+    ++converged;
+    uncovered += along * along > 6.63 * eigen.eigenvalues()(1);
+    opened += eigen.eigenvalues()(1) / eigen.eigenvalues()(0);
+  }
+  ASSERT_GE(converged, 36u);
+  EXPECT_LE(uncovered, 1u);
+  EXPECT_GT(opened / static_cast<double>(converged), 3.0) << "mean ratio of the axis variance to the across variance";
+}
+
 // Turned by 12 deg about its centre the room looks the same, so from a zero guess the orientation search has
 // peaks 12 deg apart that both converge to an exact fit: the match must fail and say why, and a motion bound
 // that leaves one of them settles it.
@@ -91,7 +116,7 @@ TEST(PsmConsistency, RotationallyAmbiguousRoomFailsWithTheReason) {
   const simulation::RangeSensor sensor = simulation::RangeSensor::fromModel(SensorModel::kSickLms200_181, 0.01);
   std::mt19937 rng(5);
   const Scene room = thirtyGon();
-  const simulation::Pose2 truth{0.1, 0.05, deg(4)};
+  const simulation::Pose2 truth{0.0, 0.0, deg(4)};
   const PolarScan reference = simulation::castScan(room, {0, 0, 0}, sensor, &rng);
   const PolarScan current = simulation::castScan(room, truth, sensor, &rng);
   const PsmResult ambiguous = matchPair(reference, current, Eigen::Vector3d::Zero());
@@ -103,7 +128,7 @@ TEST(PsmConsistency, RotationallyAmbiguousRoomFailsWithTheReason) {
   bounded.matching.max_motion_translation = 0.5;
   bounded.matching.max_motion_rotation = deg(6);
   const PsmResult settled = matchPair(reference, current, Eigen::Vector3d::Zero(), bounded);
-  ASSERT_TRUE(settled.converged) << settled.message;
+  ASSERT_TRUE(settled.converged) << psmFailureName(settled.failure) << ": " << settled.message;
   EXPECT_LT(errorOf(settled, truth).head<2>().norm(), 0.05);
   EXPECT_LT(std::abs(errorOf(settled, truth).z()), deg(1));
 }

@@ -452,7 +452,7 @@ TEST(PsmCovariance, EqualsSigmaSquaredTimesTheInverseInformationOnAHandWorkedCas
   current.flags.assign(4, 0);
   const ResidualSelection selection;  // C = 0.49 m^2
   const double floor = 0.01;
-  MatchQuality q = evaluateMatch(rows, current, Eigen::Vector3d::Zero(), selection, floor);
+  MatchQuality q = evaluateMatch(rows, current, Eigen::Vector3d::Zero(), selection, floor, 0);  // no lags: tau = 1
   ASSERT_EQ(q.used, 4u);
   EXPECT_TRUE(q.covariance.isApprox(floor * floor * information.inverse(), 1e-9)) << q.covariance;
   // Residuals of 0.02 m on every bearing: each weight is w = C / (0.02^2 + C), the information w J^T J, and
@@ -461,8 +461,25 @@ TEST(PsmCovariance, EqualsSigmaSquaredTimesTheInverseInformationOnAHandWorkedCas
   for (float& r : current.range) r -= 0.02f;
   const double dr = rows.range[0] - current.range[0];
   const double w = selection.weighting_factor / (dr * dr + selection.weighting_factor);
-  q = evaluateMatch(rows, current, Eigen::Vector3d::Zero(), selection, floor);
+  q = evaluateMatch(rows, current, Eigen::Vector3d::Zero(), selection, floor, 0);
   EXPECT_TRUE(q.covariance.isApprox(4.0 * dr * dr * (w * information).inverse(), 1e-5)) << q.covariance;
+  // The same residual on all four rows is one error seen four times: with lags, rho_k = (4 - k) / 4 and
+  // tau = 1 + 2 (3 + 2 + 1) / 4 = 4 multiplies the covariance.
+  q = evaluateMatch(rows, current, Eigen::Vector3d::Zero(), selection, floor, 5);
+  EXPECT_NEAR(q.correlation_time, 4.0, 1e-9);
+  EXPECT_TRUE(q.covariance.isApprox(4.0 * 4.0 * dr * dr * (w * information).inverse(), 1e-5)) << q.covariance;
+}
+
+TEST(PsmCovariance, CorrelationTimeOfWhiteAndOfSmoothedResiduals) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  std::vector<double> white(2000), smoothed(2000);
+  for (double& r : white) r = noise(rng);
+  for (std::size_t j = 0; j < white.size(); ++j)  // a moving sum of 3: rho_1 = 2/3, rho_2 = 1/3, tau = 3
+    smoothed[j] = white[j] + white[(j + 1) % white.size()] + white[(j + 2) % white.size()];
+  EXPECT_NEAR(residualCorrelationTime(white, 5), 1.0, 0.25);
+  EXPECT_NEAR(residualCorrelationTime(smoothed, 5), 3.0, 0.3);
+  EXPECT_EQ(residualCorrelationTime(std::vector<double>(10, 0.0), 5), 1.0);
 }
 
 TEST(PsmCovariance, CorridorIsWeakAlongItsAxis) {
@@ -470,7 +487,7 @@ TEST(PsmCovariance, CorridorIsWeakAlongItsAxis) {
     const ReferenceStage reference(preprocessed(scene, {0, 0, 0}));
     return evaluateMatch(reference.scan, reference.beams, reference.normals,
                          reference.resample(reference.scan, Eigen::Vector3d::Zero()), Eigen::Vector3d::Zero(),
-                         ResidualSelection(), 0.01);
+                         ResidualSelection(), 0.01, 5);
   };
   const MatchQuality roomQ = quality(room());
   const MatchQuality corridorQ = quality(featurelessCorridor());

@@ -78,6 +78,9 @@ class PolarScanMatcher {
     * within the stop rule's bounds of that pose: it is falling back into that minimum. */
   Run iterate(const Eigen::Vector3d& start, bool search_orientation, const IterationCallback& callback,
               const Eigen::Vector3d* basin = nullptr);
+  /** \brief Lags of the residuals' correlation time: residual_correlation_span in reference beams, at least
+    * median_window. */
+  std::size_t correlationLags() const;
   /** \brief Evaluates the match at the run's pose. */
   MatchQuality evaluate(const Run& run);
   /** \brief Protection against a neighbouring minimum of repeated structure: reruns from the pose moved
@@ -98,11 +101,12 @@ class PolarScanMatcher {
   /** \brief The terms of agreement() per reference bearing (0 where unusable). */
   void agreementTerms(const Eigen::Vector3d& pose, std::vector<double>& terms);
   /** \brief Paired comparison of two poses on the same reference bearings: z = D / sqrt(tau V) with
-    * D = sum_j (a_j - b_j) of their agreement terms, V = sum_j (a_j - b_j)^2 and tau = 1 + 2 sum_k rho_k the
-    * correlation time of the differences along the scan (lags 1 to median_window: neighbouring bearings
-    * share filtered readings and surfaces). z > 2.576: `a` agrees better at 99 % (two-sided); 0 when
-    * V = 0. */
-  double agreementContrast(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+    * D = sum_j (a_j - b_j) of their agreement terms and V = sum_j (a_j - b_j)^2, the variance of D were the
+    * two equally good and the differences noise, inflated by the noise's correlation time `tau` along the
+    * scan (MatchQuality::correlation_time of the match's residuals; not that of the differences, which
+    * whole surfaces that fit one pose and not the other correlate). z > 2.576: `a` agrees better at 99 %
+    * (two-sided); 0 when V = 0. */
+  double agreementContrast(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double tau);
   void prepareReference();
   void projectAndResample(const Eigen::Vector3d& pose);
   ResidualSelection selection() const;

@@ -133,6 +133,13 @@ struct PsmMatchingConfig {
   /** \brief Lower bound on the residual standard deviation used by the covariance [m]; default 0.01 (a
     * typical range noise; keeps a noise-free corridor's covariance large); range >= 0. */
   double residual_sigma_floor = 0.01;
+  /** \brief Angle over which the residuals of neighbouring bearings share their errors, for the covariance's
+    * correlation time (residualCorrelationTime over this many radians of lags, at least median_window beams)
+    * [rad]; default 0.35 (20 deg). The median filter, the resampling between beams and each surface's
+    * systematic misfit make neighbouring residuals move together: on the simulator's static pairs (1 cm noise,
+    * exact truth) the NEES was 9.1 with independent rows, 4.9 with 5 beams of lags, and 3.4 (181 beams) and
+    * 2.9 (1081 beams) with 20 deg (docs/evaluation.md); range >= 0 (0: median_window beams only). */
+  double residual_correlation_span = 0.35;
   /** \brief Reference-scan surface normals (used by the covariance and the singularity test) are fitted
     * over neighbours of one segment spanning at least this length [m]; default 0.5; range > 0. */
   double normal_span = 0.5;

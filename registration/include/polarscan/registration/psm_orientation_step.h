@@ -1,7 +1,6 @@
 #pragma once
 
 #include <cstddef>
-#include <limits>
 #include <vector>
 
 #include <polarscan/registration/polar_preprocessing.h>
@@ -31,9 +30,6 @@ struct OrientationSearchOptions {
   double min_curvature = 1e-4;       ///< [m] kParabola: smallest curvature e(d-1) + e(d+1) - 2 e(d) refined
   double max_error = 1.0;            ///< [m] kLeastSquares: larger differences are left out
   double weighting_factor = 0.49;    ///< [m^2] kLeastSquares: C of the weights C / (dr^2 + C)
-  /** \brief Rivals farther than this from the searched centre are not reported [beams]; default: any (a
-    * motion bound narrows it to the rotation the robot can make). */
-  long rival_window = std::numeric_limits<long>::max();
 };
 
 /** \brief Result of the orientation search (psm-reference.md, One iteration 3). */
