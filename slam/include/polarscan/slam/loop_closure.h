@@ -73,11 +73,12 @@ struct LoopClosureConfig {
   /** \brief Gate: fewest bearings used, as a share of the valid bearings of the sparser scan
     * [fraction]; default 0.4; range [0, 1]. */
   double min_overlap = 0.4;
-  /** \brief Gate: largest translation standard deviation of PSM's covariance [m]; default 0.06; range > 0.
-    * PSM's covariance holds its errors (docs/evaluation.md: NEES about 3 to 6) and opens along a corridor's
-    * axis; 0.03, the gate of the covariance before that, rejected the closures along the Radish
-    * infinite-corridor (ATE 8.5 m; 0.06: 0.84 m, 0.08: 1.34 m, 0.2: 2.7 m). */
-  double max_sigma_translation = 0.06;
+  /** \brief Gate: largest translation standard deviation of PSM's covariance [m]; default 0.08; range > 0.
+    * PSM's covariance holds its errors (docs/evaluation.md: NEES 38 -> 5.9, its sigmas about 2.5 times
+    * what they were) and opens along a corridor's axis: the old gate, 0.03, scaled by that. At 0.03 the
+    * closures along the Radish infinite-corridor were rejected (ATE 8.5 m); there 0.06 / 0.08 / 0.1 / 0.2
+    * give 2.68 / 1.34 / 4.47 / 0.84 m (which closures land: a coin), the indoor logs the same at each. */
+  double max_sigma_translation = 0.08;
   /** \brief Gate: the squared Mahalanobis distance between the match and its guess under the sum of the
     * accumulated and the match covariance [chi^2, 3 dof]; default 16.27 (p = 0.001); range > 0. */
   double max_mahalanobis = 16.27;
