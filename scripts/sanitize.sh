@@ -26,7 +26,7 @@ configure build-fuzz -DPOLARSCAN_BUILD_FUZZERS=ON
 # ASan; the fuzz harness method_runner drives ICP, NDT and PSM through the evaluation's pipelines).
 unit_tests=(test_common test_simulation test_registration_stages test_registration_matching test_filters
             test_filters_psm test_robust test_concurrent_matching test_io test_evaluation_method
-            test_evaluation_metrics test_evaluation_datasets test_io_rosbag test_correlative)
+            test_evaluation_metrics test_evaluation_datasets test_io_rosbag test_correlative test_pointline)
 fuzzers=(fuzz_rosbag_seeds)  # the seed bags, written at build time
 for f in test/fuzz/fuzz_*.cpp; do fuzzers+=("$(basename "$f" .cpp)"); done
 cmake --build build-fuzz -j "$jobs" --target "${unit_tests[@]}" "${fuzzers[@]}"
