@@ -7,13 +7,13 @@
 #include <string>
 #include <unordered_set>
 
-#include "parameter_check.h"
+#include <polarscan/common/parameter_range.h>
 
 namespace polarscan {
 
 namespace {
 void require(bool ok, const char* name, double value, const char* range) {
-  requireInRange(ok, "correlative", name, value, range);
+  if (!ok) throwOutOfRange("correlative", name, value, range);
 }
 
 /** Guesses farther out are refused: their cells would not fit an int. */

@@ -6,13 +6,13 @@
 #include <stdexcept>
 #include <string>
 
-#include "parameter_check.h"
+#include <polarscan/common/parameter_range.h>
 
 namespace polarscan {
 
 namespace {
 void require(bool ok, const char* name, double value, const char* range) {
-  requireInRange(ok, "probability grid", name, value, range);
+  if (!ok) throwOutOfRange("probability grid", name, value, range);
 }
 // Grids larger than this many cells are refused (a return at 10^6 m would allocate terabytes; a pyramid
 // holds depth copies).

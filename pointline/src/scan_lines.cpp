@@ -68,12 +68,13 @@ std::optional<MapLine> ScanLines::line(const Eigen::Vector2d& point) const {
   // The nearer of the two beam neighbours that make a surface with it.
   std::size_t other = returns_.size();
   double other_distance = std::numeric_limits<double>::infinity();
-  for (const std::size_t n : {nearest - 1, nearest + 1}) {
-    if (n >= returns_.size() || !isSurface(nearest, n)) continue;  // nearest - 1 wraps for nearest == 0
-    const double d = (returns_[n] - point).squaredNorm();
+  for (const std::size_t neighbour : {nearest - 1, nearest + 1}) {
+    // nearest - 1 wraps round for nearest == 0
+    if (neighbour >= returns_.size() || !isSurface(nearest, neighbour)) continue;
+    const double d = (returns_[neighbour] - point).squaredNorm();
     if (d < other_distance) {
       other_distance = d;
-      other = n;
+      other = neighbour;
     }
   }
   if (other == returns_.size()) return std::nullopt;

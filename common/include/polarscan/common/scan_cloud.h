@@ -1,5 +1,9 @@
 #pragma once
 
+#include <limits>
+#include <vector>
+
+#include <Eigen/Core>
 #include <pcl/point_cloud.h>
 
 #include <polarscan/common/scan_geometry.h>
@@ -54,6 +58,12 @@ PolarScan toPolarScan(const pcl::PointCloud<PointT>& cloud,
   */
 template <typename PointT>
 void fromPolarScan(const PolarScan& scan, pcl::PointCloud<PointT>& cloud);
+
+/** \brief The x, y [m] of a cloud's points in order, NaN where a point is not finite or lies beyond
+  * `max_range` [m] (a break in the scan's polyline). */
+template <typename PointT>
+std::vector<Eigen::Vector2d> planarPoints(const pcl::PointCloud<PointT>& cloud,
+                                          double max_range = std::numeric_limits<double>::infinity());
 
 }  // namespace polarscan
 

@@ -131,4 +131,15 @@ void fromPolarScan(const PolarScan& scan, pcl::PointCloud<PointT>& cloud) {
   }
 }
 
+template <typename PointT>
+std::vector<Eigen::Vector2d> planarPoints(const pcl::PointCloud<PointT>& cloud, double max_range) {
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(cloud.size());
+  for (const PointT& p : cloud.points) {
+    const Eigen::Vector2d q(p.x, p.y);
+    points.push_back(q.allFinite() && q.norm() <= max_range ? q : Eigen::Vector2d::Constant(std::nan("")));
+  }
+  return points;
+}
+
 }  // namespace polarscan

@@ -6,25 +6,12 @@
 #include <pcl/common/transforms.h>
 
 #include <polarscan/common/planar_pose.h>
+#include <polarscan/common/scan_cloud.h>
 #include <polarscan/correlative/correlative_scan_matching.h>
 #include <polarscan/registration/polar_scan_matching.h>
+#include <polarscan/registration/registration_outcome.h>
 
 namespace polarscan {
-
-namespace correlative_detail {
-/** The x, y of a cloud's points in order, NaN where a point is not finite or lies beyond `max_range` (a
-  * polyline break). */
-template <typename PointT>
-std::vector<Eigen::Vector2d> planarPoints(const pcl::PointCloud<PointT>& cloud, double max_range) {
-  std::vector<Eigen::Vector2d> points;
-  points.reserve(cloud.size());
-  for (const PointT& p : cloud.points) {
-    const Eigen::Vector2d q(p.x, p.y);
-    points.push_back(q.allFinite() && q.norm() <= max_range ? q : Eigen::Vector2d::Constant(std::nan("")));
-  }
-  return points;
-}
-}  // namespace correlative_detail
 
 template <typename PointSource, typename PointTarget>
 CorrelativeScanMatching<PointSource, PointTarget>::CorrelativeScanMatching()
@@ -64,14 +51,14 @@ void CorrelativeScanMatching<PointSource, PointTarget>::computeTransformation(Po
   try {
     if (target_changed_) {
       matcher_ = CorrelativeScanMatcher(config_);
-      matcher_.setReference({{correlative_detail::planarPoints(*target_, config_.max_range), Eigen::Vector3d::Zero()}});
+      matcher_.setReference({{planarPoints(*target_, config_.max_range), Eigen::Vector3d::Zero()}});
       target_changed_ = false;
     }
   } catch (const std::exception& e) {  // a parameter out of range, a target spanning too many cells
     fail(output, start.allFinite() ? start : Eigen::Vector3d::Zero(), e.what());
     return;
   }
-  correlative_ = matcher_.match(correlative_detail::planarPoints(*input_, config_.max_range), start, window_);
+  correlative_ = matcher_.match(planarPoints(*input_, config_.max_range), start, window_);
   nr_iterations_ = 1;
   if (!correlative_.converged && !refinement_) {
     fail(output, correlative_.pose, correlative_.message);
@@ -91,13 +78,12 @@ void CorrelativeScanMatching<PointSource, PointTarget>::computeTransformation(Po
     refinement_->setInputTarget(target_);
     PointCloudSource refined;
     refinement_->align(refined, planarTransform(correlative_.converged ? pose : start));
-    const Eigen::Vector3d p = planarPose(refinement_->getFinalTransformation());
-    const auto* psm = dynamic_cast<const PolarScanMatching<PointSource, PointTarget>*>(refinement_.get());
-    if (refinement_->hasConverged() && p.allFinite()) {
-      pose = p;
-      if (psm) covariance_ = psm->getCovariance();
+    const RegistrationOutcome refined_outcome = outcomeOf(*refinement_);
+    if (refined_outcome.converged) {
+      pose = refined_outcome.pose;
+      if (refined_outcome.covariance) covariance_ = *refined_outcome.covariance;
     } else {
-      refinement_failure_ = psm ? psm->getFailureMessage() : refinement_->getClassName() + " did not converge";
+      refinement_failure_ = refined_outcome.failure;
       if (!correlative_.converged) {
         fail(output, correlative_.pose, correlative_.message + "; " + refinement_failure_);
         return;

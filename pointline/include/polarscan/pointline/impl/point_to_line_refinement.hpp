@@ -6,21 +6,12 @@
 #include <pcl/common/transforms.h>
 
 #include <polarscan/common/planar_pose.h>
+#include <polarscan/common/scan_cloud.h>
 #include <polarscan/pointline/point_to_line_refinement.h>
 #include <polarscan/registration/polar_scan_matching.h>
+#include <polarscan/registration/registration_outcome.h>
 
 namespace polarscan {
-
-namespace pointline_detail {
-/** The x, y of a cloud's points in order; non-finite ones (no return) stay NaN, as breaks in the polyline. */
-template <typename PointT>
-std::vector<Eigen::Vector2d> beamReturns(const pcl::PointCloud<PointT>& cloud) {
-  std::vector<Eigen::Vector2d> out;
-  out.reserve(cloud.size());
-  for (const PointT& p : cloud.points) out.emplace_back(p.x, p.y);
-  return out;
-}
-}  // namespace pointline_detail
 
 template <typename PointSource, typename PointTarget>
 PointToLineRefinement<PointSource, PointTarget>::PointToLineRefinement()
@@ -85,19 +76,18 @@ void PointToLineRefinement<PointSource, PointTarget>::computeTransformation(Poin
     matcher_->setInputTarget(target_);
     PointCloudSource aligned;
     matcher_->align(aligned, guess);
-    const Eigen::Vector3d p = planarPose(matcher_->getFinalTransformation());
-    const auto* psm = dynamic_cast<const PolarScanMatching<PointSource, PointTarget>*>(matcher_.get());
-    matcher_converged = matcher_->hasConverged() && p.allFinite();
+    const RegistrationOutcome outcome = outcomeOf(*matcher_);
+    matcher_converged = outcome.converged;
     if (matcher_converged) {
-      matched = p;
-      if (psm) covariance_ = psm->getCovariance();
+      matched = outcome.pose;
+      if (outcome.covariance) covariance_ = *outcome.covariance;
     } else {
-      matcher_failure = psm ? psm->getFailureMessage() : matcher_->getClassName() + " did not converge";
+      matcher_failure = outcome.failure;
     }
   }
   // The two refinements; the guess's wins a tie.
   try {
-    if (!lines_) lines_.emplace(pointline_detail::beamReturns(*target_), lines_config_);
+    if (!lines_) lines_.emplace(planarPoints(*target_), lines_config_);
     std::vector<Eigen::Vector2d> points;
     points.reserve(input_->size());
     for (const PointSource& p : input_->points) {

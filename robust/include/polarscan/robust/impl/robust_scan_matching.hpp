@@ -11,6 +11,7 @@
 #include <polarscan/common/planar_pose.h>
 #include <polarscan/registration/finite_point_search.h>
 #include <polarscan/registration/polar_scan_matching.h>
+#include <polarscan/registration/registration_outcome.h>
 #include <polarscan/robust/robust_scan_matching.h>
 
 namespace polarscan {
@@ -90,14 +91,13 @@ bool RobustScanMatching<PointSource, PointTarget>::runMatcher(const typename Poi
   PointCloudSource aligned;
   matcher_->align(aligned, planarTransform(guess));
   nr_iterations_ += detail::IterationCount<Base>::of(*matcher_);
-  const Eigen::Vector3d pose = planarPose(matcher_->getFinalTransformation());
-  const auto* psm = dynamic_cast<const PolarScanMatching<PointSource, PointTarget>*>(matcher_.get());
-  if (!matcher_->hasConverged() || !pose.allFinite()) {
-    reason = psm ? psm->getFailureMessage() : matcher_->getClassName() + " did not converge";
+  const RegistrationOutcome outcome = outcomeOf(*matcher_);
+  if (!outcome.converged) {
+    reason = outcome.failure;
     return false;
   }
-  pose_ = pose;
-  covariance_ = psm ? psm->getCovariance() : fallbackCovariance();
+  pose_ = outcome.pose;
+  covariance_ = outcome.covariance ? *outcome.covariance : fallbackCovariance();
   return true;
 }
 
