@@ -147,10 +147,11 @@ void printSummary(const slam::ScanLog& log, const slam::Slam& slam, double total
               "outvoted     %zu matches by the odometry and constant velocity (the odometry stands)\n"
               "disputed     %zu matches by the odometry that the map could not settle (the odometry stands)\n"
               "fused        %zu matches with the log's odometry\nrefined      %zu matches against the local map\n"
-              "wide basin   %zu scans started from the correlative search, %zu without odometry from its lost-track window\n",
+              "wide basin   %zu scans started from the correlative search, %zu without odometry from its lost-track window, "
+              "%zu placed on the map where PSM failed\n",
               log.source.c_str(), log.scans.size(), slam.keyframes().size(), slam.odometry().failedMatches(),
               slam.odometry().outvotedMatches(), slam.odometry().disputedMatches(), slam.odometry().fusedMatches(), slam.odometry().refinedMatches(),
-              slam.odometry().wideBasinMoves(), slam.odometry().widenedMatches());
+              slam.odometry().wideBasinMoves(), slam.odometry().widenedMatches(), slam.odometry().placedOnMap());
   const slam::NoiseScale &o = slam.odometry().odometryNoise(), &c = slam.odometry().constantVelocityNoise();
   std::printf("noise scale  odometry x%.2f translation, x%.2f rotation (%zu samples); constant velocity x%.2f, "
               "x%.2f (%zu samples)\n",

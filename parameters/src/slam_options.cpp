@@ -77,6 +77,10 @@ std::vector<SlamOption> buildOptions() {
       {"no_wide_basin", "true or false",
        "start PSM from the motion prior, without the correlative search against the last keyframes", "false",
        [](Settings& s, Text v) { s.slam.odometry.wide_basin.enabled = !parseBool(v); }, !kClosures, kSwitch},
+      {"no_map_fallback", "true or false",
+       "where PSM fails from every prior, leave the scan at the prior instead of placing it on the map (the wide "
+       "basin's pose, refined against the local map)",
+       "false", [](Settings& s, Text v) { s.slam.odometry.wide_basin.map_fallback = !parseBool(v); }, !kClosures, kSwitch},
       {"no_noise_scale", "true or false",
        "keep the odometry's and constant velocity's noise models as configured, instead of scaling them online "
        "to their errors against the matches",

@@ -157,6 +157,7 @@ class SlamRun {
     d["fused"] = o.fusedMatches();
     d["refined"] = o.refinedMatches();
     d["wide_basin"] = o.wideBasinMoves();
+    d["placed_on_map"] = o.placedOnMap();  // PSM failed from every prior; the map placed the scan
     // The online scales of the two priors' noise models (translation, rotation).
     d["odometry_noise_scale"] = py::make_tuple(o.odometryNoise().translation(), o.odometryNoise().rotation());
     d["constant_velocity_noise_scale"] =

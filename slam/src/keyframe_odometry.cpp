@@ -214,6 +214,25 @@ bool KeyframeOdometry::refine(ScanMatch& m, const std::vector<Eigen::Vector2d>& 
   return true;
 }
 
+void KeyframeOdometry::placeOnMap(ScanMatch& m, bool refined, double score, const std::optional<Pose2>& odometry_motion,
+                                  double timestamp, bool& outvoted) {
+  const WideBasinConfig& w = config_.wide_basin;
+  if (!refined) {
+    if (!(score >= w.fallback_min_score)) return;  // the prior stands
+    const double t = w.fallback_sigma_translation, r = w.fallback_sigma_rotation;
+    m.covariance = Eigen::Vector3d(t * t, t * t, r * r).asDiagonal();
+  }
+  m.converged = true;
+  m.message.clear();
+  // The same consensus as against a match: the odometry and constant velocity outvote a placement both contradict.
+  if (odometry_motion && last_odometry_ && outvotedByPriors(m, *odometry_motion, timestamp)) {
+    m = ScanMatch();
+    outvoted = true;
+    return;
+  }
+  ++placed_on_map_;
+}
+
 bool KeyframeOdometry::add(const ScanFrame& frame) {
   const bool refining = config_.refinement_keyframes > 0;
   const bool wide = config_.wide_basin.enabled;
@@ -245,13 +264,20 @@ bool KeyframeOdometry::add(const ScanFrame& frame) {
            : std::vector<Eigen::Vector2d>();
   const Pose2 last = scanPose(scans_.size() - 1);
   const std::optional<Pose2> constant = constantVelocityPrior(frame.timestamp);
+  CorrelativeMatch placed;  // the map's best pose where PSM fails (map_fallback), and the prior it came from
+  Pose2 placed_prior = fallback;
+  const bool from_odometry_prior = frame.odometry && last_odometry_;  // priors[0] is the odometry's
   for (std::size_t i = 0; i < priors.size(); ++i) {
     const Pose2 prior = between(keyframe.pose, priors[i]);
-    const bool from_odometry = i == 0 && frame.odometry && last_odometry_;
+    const bool from_odometry = i == 0 && from_odometry_prior;
     // The window of a prior without odometry is constant velocity's uncertainty (standing still included).
     const Pose2 motion = from_odometry || !constant ? between(last, priors[i]) : between(last, *constant);
     const CorrelativeMatch map =
         wide ? wideBasin(returns, prior, priorCovariance(motion, from_odometry)) : CorrelativeMatch();
+    if (map.converged && (i == 0 || !from_odometry_prior) && (!placed.converged || map.score > placed.score)) {
+      placed = map;
+      placed_prior = prior;
+    }
     const ScanMatch candidate = matcher_.match(frame.scan, map.converged ? map.pose : prior);
     if (!candidate.converged) continue;
     // The wide basin searched the map around the prior: a match that agrees with it, where the prior lays the
@@ -286,20 +312,28 @@ bool KeyframeOdometry::add(const ScanFrame& frame) {
       ++widened_;
     }
   }
-  if (!m.converged) ++(outvoted ? outvoted_ : failed_);
+  // Where PSM failed from every prior, the map places the scan (WideBasinConfig::map_fallback): the wide
+  // basin's pose, refined against the local map below, or standing alone where it scores well enough.
+  const bool on_map = !m.converged && !outvoted && config_.wide_basin.map_fallback && placed.converged;
+  if (on_map) {
+    m.pose = placed.pose;
+    guess = placed_prior;
+  }
   // The sensor's velocity since the previous scan (its own frame), to deskew the returns with.
   std::vector<Eigen::Vector2d> points;
   bool refined = false;
   if (refining) {
-    const Pose2 now = compose(keyframe.pose, m.converged ? m.pose : fallback);
+    const Pose2 now = compose(keyframe.pose, m.converged || on_map ? m.pose : fallback);
     const double dt = frame.timestamp - scans_.back().timestamp;
     const Pose2 velocity = timed_ ? Pose2(between(last, now) / dt) : Pose2(Pose2::Zero());
     points = deskewedPoints(frame.scan, velocity, config_.timing, config_.refinement.max_range);
-    refined = m.converged && refine(m, points, guess);
+    refined = (m.converged || on_map) && refine(m, points, guess);
     if (refined) ++refined_;
   } else if (wide) {
     points = returns;
   }
+  if (on_map) placeOnMap(m, refined, placed.score, odometry_motion, frame.timestamp, outvoted);
+  if (!m.converged) ++(outvoted ? outvoted_ : failed_);
   // A match the odometry disputes (beyond the fusion gate) stands only where it lays the scan clearly better on
   // the map than the odometry does; where the map cannot tell them apart, the odometry stands.
   if (m.converged && wide && odometry_motion && last_odometry_ &&

@@ -31,6 +31,12 @@ void WideBasinConfig::validate() const {
     throwOutOfRange("wide basin", "lost_window_translation", lost_window_translation, "> 0");
   if (!(lost_window_rotation > 0.0) || !std::isfinite(lost_window_rotation))
     throwOutOfRange("wide basin", "lost_window_rotation", lost_window_rotation, "> 0");
+  if (!(fallback_min_score >= 0.0 && fallback_min_score <= 1.0))
+    throwOutOfRange("wide basin", "fallback_min_score", fallback_min_score, "0 to 1");
+  if (!(fallback_sigma_translation > 0.0) || !std::isfinite(fallback_sigma_translation))
+    throwOutOfRange("wide basin", "fallback_sigma_translation", fallback_sigma_translation, "> 0");
+  if (!(fallback_sigma_rotation > 0.0) || !std::isfinite(fallback_sigma_rotation))
+    throwOutOfRange("wide basin", "fallback_sigma_rotation", fallback_sigma_rotation, "> 0");
 }
 
 CorrelativeMatcherConfig WideBasinConfig::defaultMatcher() {

@@ -71,7 +71,8 @@ TEST(SlamOptions, EachOptionReachesItsField) {
                                    option("keyframe_angle", "20"), option("odometry_noise", "0.01,0.03,2,0.2"),
                                    option("no_odometry_fusion", "true"), option("match_outlier_gate", ".inf"),
                                    option("refine_keyframes", "0"), option("no_wide_basin", "true"),
-                                   option("no_noise_scale", "true"), option("wide_basin_vote", ".inf"),
+                                   option("no_noise_scale", "true"), option("no_map_fallback", "true"),
+                                   option("wide_basin_vote", ".inf"),
                                    option("dispute_margin", "0.2"), option("wide_basin_penalty", "0.2"),
                                    option("scan_timing", "6.67,13.33"), option("map_resolution", "0.1"),
                                    option("reference_map", "true"), option("search_radius", "12"),
@@ -91,6 +92,7 @@ TEST(SlamOptions, EachOptionReachesItsField) {
   EXPECT_EQ(o.refinement_keyframes, 0u);
   EXPECT_FALSE(o.wide_basin.enabled);
   EXPECT_FALSE(o.noise_scale.enabled);
+  EXPECT_FALSE(o.wide_basin.map_fallback);
   EXPECT_TRUE(std::isinf(o.wide_basin.vote_margin));
   EXPECT_EQ(o.wide_basin.dispute_margin, 0.2);
   EXPECT_EQ(o.wide_basin.matcher.translation_penalty, 0.2);

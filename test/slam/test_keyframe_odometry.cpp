@@ -91,6 +91,46 @@ TEST(KeyframeOdometry, WithoutOdometryATurnBeyondEveryWindowIsFoundByTheLostTrac
   EXPECT_GT(finalHeadingError(1.0 * M_PI / 180.0), 20.0 * M_PI / 180.0) << "a narrow lost-track window misses it";
 }
 
+TEST(KeyframeOdometry, ScansPsmCannotMatchArePlacedOnTheMap) {
+  // The scanner turns on the spot, 0.06 rad per scan, and its wheels slip: the odometry says 1.6 times the turn
+  // (the Radish freiburg-campus log). After the first scan only every sixth beam returns, too few bearings for
+  // PSM (it needs 40 in common), so every match fails; the wide basin still finds the 31 returns on the map.
+  const simulation::Scene scene = test::loopRoom();
+  const auto sensor = simulation::RangeSensor::fromModel(SensorModel::kSickLms200_181, 0.01);
+  std::mt19937 rng(7);
+  std::vector<ScanFrame> frames;
+  std::vector<Pose2> truth;
+  for (std::size_t i = 0; i < 13; ++i) {
+    const Pose2 p(-5.0, -3.25, 0.06 * static_cast<double>(i));
+    ScanFrame f;
+    f.timestamp = 0.1 * static_cast<double>(i);
+    f.scan = simulation::castScan(scene, {p.x(), p.y(), p.z()}, sensor, &rng);
+    for (std::size_t b = 0; b < f.scan.ranges.size() && i > 0; ++b)
+      if (b % 6 != 0) f.scan.ranges[b] = std::numeric_limits<float>::quiet_NaN();
+    f.odometry = Pose2(p.x(), p.y(), 1.6 * p.z());
+    frames.push_back(f);
+    truth.push_back(p);
+  }
+  const auto run = [&](bool map_fallback) {
+    OdometryConfig config;
+    config.wide_basin.map_fallback = map_fallback;
+    KeyframeOdometry odometry(config);
+    odometry.setOrigin(truth.front());
+    for (const ScanFrame& f : frames) odometry.add(f);
+    return odometry;
+  };
+  const KeyframeOdometry placed = run(true), left = run(false);
+  const auto headingError = [&truth](const KeyframeOdometry& o) {
+    return std::abs(wrapAngle(o.trajectory().back().z() - truth.back().z()));
+  };
+  EXPECT_EQ(left.placedOnMap(), 0u);
+  EXPECT_GE(left.failedMatches(), 10u) << "PSM cannot match the sparse scans";
+  EXPECT_GT(headingError(left), 10.0 * M_PI / 180.0) << "the slipping odometry stands";
+  EXPECT_GE(placed.placedOnMap(), 10u);
+  EXPECT_LT(headingError(placed), 1.0 * M_PI / 180.0);
+  EXPECT_LT((placed.trajectory().back() - truth.back()).head<2>().norm(), 0.05);
+}
+
 TEST(KeyframeOdometry, MatchContradictingOnlyAStalledOdometryStands) {
   // The odometry repeats scan 10's pose for five scans, then catches up: the matches agree with constant
   // velocity, so they stand.

@@ -77,10 +77,10 @@ TEST(SlamRealData, WholeMitCsailLogOnAllRelations) {
   const Trajectory trajectory = runOn(log, true, false, lms200Interlaced());
   const RelationEvaluation slam = evaluateRelations(trajectory, relations);
   ASSERT_EQ(slam.errors.size(), 1172u);
-  // Measured (docs/slam.md): PSM odometry 21 cm / 0.77 deg (its drift on the 128 long relations; 26 cm / 0.94 deg
-  // before the noise models were scaled online), SLAM 2.6 cm / 0.32 deg. The loops must close: SLAM under a
-  // quarter of the odometry's error.
-  EXPECT_LT(slam.statistics.mean_translation, 0.25 * psm.statistics.mean_translation);
+  // Measured (docs/slam.md): PSM odometry 9.2 cm / 0.41 deg (its drift on the 128 long relations; 23 cm / 0.84 deg
+  // before scans PSM could not match were placed on the map), SLAM 2.6 cm / 0.31 deg. The loops must close: SLAM
+  // under half the odometry's error.
+  EXPECT_LT(slam.statistics.mean_translation, 0.5 * psm.statistics.mean_translation);
   EXPECT_LT(slam.statistics.mean_translation, 0.03);
   EXPECT_LT(slam.statistics.mean_rotation, 0.35 * kDeg);
   EXPECT_LT(slam.statistics.max_translation, 0.5);

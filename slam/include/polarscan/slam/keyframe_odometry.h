@@ -188,6 +188,12 @@ class KeyframeOdometry {
   /** \brief Converged matches the odometry disputed and the map could not settle so far (the odometry stood;
     * WideBasinConfig::dispute_margin). */
   std::size_t disputedMatches() const { return disputed_; }
+  /** \brief Scans whose match failed from every prior and that the map placed so far
+    * (WideBasinConfig::map_fallback). */
+  std::size_t placedOnMap() const { return placed_on_map_; }
+  /** \brief Scans whose PSM match failed from every prior and that the refinement against the local map
+    * placed from the wide basin's pose so far. */
+  std::size_t mapMatches() const { return by_map_; }
   /** \brief False once tracking runs in scan order (OdometryConfig::use_timestamps false, or a timestamp that
     * did not follow the previous scan's). */
   bool timestampsUsed() const { return timed_; }
@@ -221,6 +227,11 @@ class KeyframeOdometry {
   /** \brief Refines the converged match `m` (in place) of scan `points` against the local map, from the
     * motion `prior` where the map leaves a direction degenerate; true when the refinement converged. */
   bool refine(ScanMatch& m, const std::vector<Eigen::Vector2d>& points, const Pose2& prior);
+  /** \brief Where PSM failed from every prior: makes `m` (at the wide basin's pose of map `score`, `refined` when
+    * the refinement against the local map converged) the scan's match, unless the basin's pose alone scores
+    * under fallback_min_score or the odometry and constant velocity outvote it (then `outvoted`). */
+  void placeOnMap(ScanMatch& m, bool refined, double score, const std::optional<Pose2>& odometry_motion,
+                  double timestamp, bool& outvoted);
   /** \brief Rebuilds the local map and the wide basin's grid around the current keyframe from the keyframes'
     * current poses. */
   void rebuildLocalMap();
@@ -239,6 +250,8 @@ class KeyframeOdometry {
   std::size_t fused_ = 0;
   std::size_t outvoted_ = 0;
   std::size_t disputed_ = 0;
+  std::size_t placed_on_map_ = 0;
+  std::size_t by_map_ = 0;
   std::size_t widened_ = 0;
   std::size_t refined_ = 0;
   LocalMap local_map_;

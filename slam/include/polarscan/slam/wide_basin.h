@@ -61,6 +61,21 @@ struct WideBasinConfig {
     * > 0 (1 m / 45 deg: orebro 10.2 m ATE, 3 m / 60 deg: 7.6 m). */
   double lost_window_translation = 3.0;
   double lost_window_rotation = 60.0 * M_PI / 180.0;
+  /** \brief Where PSM fails from every prior, the map places the scan instead of leaving it at the prior: it is
+    * refined against the local map (OdometryConfig::refinement) from the wide basin's best pose, and where that
+    * fails too, the basin's pose stands when it scores at least fallback_min_score, with the standard
+    * deviations fallback_sigma_*. Where the log has odometry, only the window around the odometry's prior
+    * counts (around constant velocity the map found a turn 78 deg the wrong way on the Radish fhw log). Without
+    * it, a failed match left the odometry's error in the trajectory: on the outdoor Radish freiburg-campus log,
+    * 39 of the 47 keyframe steps more than 4 deg off were failed matches (too few returns seen by both scans,
+    * turns on the spot where the wheels slip 5 deg per step); docs/slam.md; default true. */
+  bool map_fallback = true;
+  /** \brief The basin's score at which its pose stands alone [fraction]; default 0.5; range [0, 1]. */
+  double fallback_min_score = 0.5;
+  /** \brief The standard deviations of a pose the basin placed alone [m], [rad]: a few of its 5 cm cells and
+    * angular steps; defaults 0.1 m and 1 deg; ranges > 0. */
+  double fallback_sigma_translation = 0.1;
+  double fallback_sigma_rotation = 1.0 * M_PI / 180.0;
 
   /** \brief Throws std::invalid_argument naming the first parameter out of range. */
   void validate() const;
