@@ -82,6 +82,24 @@ if [ -d "$shared/radish-corrected" ]; then
         cp "$work/$name-$matcher/map.png" "$figs/slam-$name-$matcher.png"
       done
     done
+    echo
+    echo "# Run-to-run spread: SLAM ATE [m] over five runs whose odometry noise model differs by 1e-7 relative"
+    echo "# (--odometry-noise 0.00500000K,0.02,1,0.1, K = 0..4): which closures land is a coin, so one run is one sample"
+    printf "%-18s %-22s %8s %8s %8s  %s\n" log trajectory median min max runs
+    for name in acapulco belgioioso csail edmonton fhw freiburg-campus infinite-corridor orebro; do
+      kf="$shared/radish-corrected/$name-corrected.log.gz"
+      for variant in "slam psm+moved:" "without map fallback:--no-map-fallback"; do
+        ates=""
+        for k in 0 1 2 3 4; do
+          # shellcheck disable=SC2086  # the options are words
+          "$bin" slam --keyframes "$kf" --matcher psm+moved --odometry-noise "0.00500000$k,0.02,1,0.1" ${variant#*:} \
+            --out "$work/$name-spread" --quiet
+          ates="$ates $("$bin" eval --trajectory "$work/$name-spread/trajectory.tsv" --keyframes "$kf" | awk '$1 == "ate_rmse_m" { print $2 }')"
+        done
+        echo "$ates" | tr ' ' '\n' | grep . | sort -g | awk -v lg="$name" -v t="${variant%%:*}" -v all="$ates" '
+          { v[NR] = $1 } END { printf "%-18s %-22s %8.3f %8.3f %8.3f %s\n", lg, t, v[3], v[1], v[5], all }'
+      done
+    done
   } >"$out/slam-radish.txt"
 else
   echo "slam-results: $shared/radish-corrected absent, Radish skipped" >&2

@@ -38,13 +38,18 @@ std::vector<ScanFrame> corridorDrive(std::vector<Pose2>* truth) {
   return frames;
 }
 
-KeyframeOdometry track(const std::vector<ScanFrame>& frames, const Pose2& origin, double outlier_gate) {
-  OdometryConfig config;
-  config.match_outlier_gate = outlier_gate;
+/** \brief The odometry of `frames` from `origin` with `config`. */
+KeyframeOdometry trackWith(const OdometryConfig& config, const std::vector<ScanFrame>& frames, const Pose2& origin) {
   KeyframeOdometry odometry(config);
   odometry.setOrigin(origin);
   for (const ScanFrame& f : frames) odometry.add(f);
   return odometry;
+}
+
+KeyframeOdometry track(const std::vector<ScanFrame>& frames, const Pose2& origin, double outlier_gate) {
+  OdometryConfig config;
+  config.match_outlier_gate = outlier_gate;
+  return trackWith(config, frames, origin);
 }
 
 TEST(KeyframeOdometry, MatchContradictedByOdometryAndConstantVelocityIsOutvoted) {
@@ -62,30 +67,38 @@ TEST(KeyframeOdometry, MatchContradictedByOdometryAndConstantVelocityIsOutvoted)
   EXPECT_GT(error(trusting), 1.5) << "without the vote the frozen matches stop the trajectory";
 }
 
-TEST(KeyframeOdometry, WithoutOdometryATurnBeyondEveryWindowIsFoundByTheLostTrackWindow) {
-  // No odometry: the scanner stands still, turns 0.8 rad (46 deg) on the spot in one step, then stands again.
-  // Constant velocity and standing still both predict no motion for the turn, and 46 deg is beyond PSM's
-  // motion bound (20 deg) and the wide basin's widest window (45 deg): only the lost-track search finds it.
+/** \brief The scanner on one spot of the loop room's lower corridor, one scan per heading of `headings`, 0.1 s
+  * apart, 1 cm range noise, no odometry; `truth` gets the poses. */
+std::vector<ScanFrame> turnOnTheSpot(const std::vector<double>& headings, unsigned seed, std::vector<Pose2>* truth) {
   const simulation::Scene scene = test::loopRoom();
   const auto sensor = simulation::RangeSensor::fromModel(SensorModel::kSickLms200_181, 0.01);
-  std::mt19937 rng(5);
+  std::mt19937 rng(seed);
   std::vector<ScanFrame> frames;
-  std::vector<Pose2> truth;
-  for (std::size_t i = 0; i < 6; ++i) {
-    const Pose2 p(-5.0, -3.25, i < 3 ? 0.0 : 0.8);
+  for (std::size_t i = 0; i < headings.size(); ++i) {
+    const Pose2 p(-5.0, -3.25, headings[i]);
     ScanFrame f;
     f.timestamp = 0.1 * static_cast<double>(i);
     f.scan = simulation::castScan(scene, {p.x(), p.y(), p.z()}, sensor, &rng);
     frames.push_back(f);
-    truth.push_back(p);
+    truth->push_back(p);
   }
+  return frames;
+}
+
+double headingError(const KeyframeOdometry& o, const std::vector<Pose2>& truth) {
+  return std::abs(wrapAngle(o.trajectory().back().z() - truth.back().z()));
+}
+
+TEST(KeyframeOdometry, WithoutOdometryATurnBeyondEveryWindowIsFoundByTheLostTrackWindow) {
+  // No odometry: the scanner stands still, turns 0.8 rad (46 deg) on the spot in one step, then stands again.
+  // Constant velocity and standing still both predict no motion for the turn, and 46 deg is beyond PSM's
+  // motion bound (20 deg) and the wide basin's widest window (45 deg): only the lost-track search finds it.
+  std::vector<Pose2> truth;
+  const std::vector<ScanFrame> frames = turnOnTheSpot({0.0, 0.0, 0.0, 0.8, 0.8, 0.8}, 5, &truth);
   const auto finalHeadingError = [&](double lost_window_rotation) {
     OdometryConfig config;
     config.wide_basin.lost_window_rotation = lost_window_rotation;
-    KeyframeOdometry odometry(config);
-    odometry.setOrigin(truth.front());
-    for (const ScanFrame& f : frames) odometry.add(f);
-    return std::abs(wrapAngle(odometry.trajectory().back().z() - truth.back().z()));
+    return headingError(trackWith(config, frames, truth.front()), truth);
   };
   EXPECT_LT(finalHeadingError(OdometryConfig().wide_basin.lost_window_rotation), 1.0 * M_PI / 180.0);
   EXPECT_GT(finalHeadingError(1.0 * M_PI / 180.0), 20.0 * M_PI / 180.0) << "a narrow lost-track window misses it";
@@ -95,39 +108,24 @@ TEST(KeyframeOdometry, ScansPsmCannotMatchArePlacedOnTheMap) {
   // The scanner turns on the spot, 0.06 rad per scan, and its wheels slip: the odometry says 1.6 times the turn
   // (the Radish freiburg-campus log). After the first scan only every sixth beam returns, too few bearings for
   // PSM (it needs 40 in common), so every match fails; the wide basin still finds the 31 returns on the map.
-  const simulation::Scene scene = test::loopRoom();
-  const auto sensor = simulation::RangeSensor::fromModel(SensorModel::kSickLms200_181, 0.01);
-  std::mt19937 rng(7);
-  std::vector<ScanFrame> frames;
+  std::vector<double> headings;
+  for (std::size_t i = 0; i < 13; ++i) headings.push_back(0.06 * static_cast<double>(i));
   std::vector<Pose2> truth;
-  for (std::size_t i = 0; i < 13; ++i) {
-    const Pose2 p(-5.0, -3.25, 0.06 * static_cast<double>(i));
-    ScanFrame f;
-    f.timestamp = 0.1 * static_cast<double>(i);
-    f.scan = simulation::castScan(scene, {p.x(), p.y(), p.z()}, sensor, &rng);
-    for (std::size_t b = 0; b < f.scan.ranges.size() && i > 0; ++b)
-      if (b % 6 != 0) f.scan.ranges[b] = std::numeric_limits<float>::quiet_NaN();
-    f.odometry = Pose2(p.x(), p.y(), 1.6 * p.z());
-    frames.push_back(f);
-    truth.push_back(p);
+  std::vector<ScanFrame> frames = turnOnTheSpot(headings, 7, &truth);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    for (std::size_t b = 0; b < frames[i].scan.ranges.size() && i > 0; ++b)
+      if (b % 6 != 0) frames[i].scan.ranges[b] = std::numeric_limits<float>::quiet_NaN();
+    frames[i].odometry = Pose2(truth[i].x(), truth[i].y(), 1.6 * truth[i].z());
   }
-  const auto run = [&](bool map_fallback) {
-    OdometryConfig config;
-    config.wide_basin.map_fallback = map_fallback;
-    KeyframeOdometry odometry(config);
-    odometry.setOrigin(truth.front());
-    for (const ScanFrame& f : frames) odometry.add(f);
-    return odometry;
-  };
-  const KeyframeOdometry placed = run(true), left = run(false);
-  const auto headingError = [&truth](const KeyframeOdometry& o) {
-    return std::abs(wrapAngle(o.trajectory().back().z() - truth.back().z()));
-  };
+  OdometryConfig config;
+  const KeyframeOdometry placed = trackWith(config, frames, truth.front());
+  config.wide_basin.map_fallback = false;
+  const KeyframeOdometry left = trackWith(config, frames, truth.front());
   EXPECT_EQ(left.placedOnMap(), 0u);
   EXPECT_GE(left.failedMatches(), 10u) << "PSM cannot match the sparse scans";
-  EXPECT_GT(headingError(left), 10.0 * M_PI / 180.0) << "the slipping odometry stands";
+  EXPECT_GT(headingError(left, truth), 10.0 * M_PI / 180.0) << "the slipping odometry stands";
   EXPECT_GE(placed.placedOnMap(), 10u);
-  EXPECT_LT(headingError(placed), 1.0 * M_PI / 180.0);
+  EXPECT_LT(headingError(placed, truth), 1.0 * M_PI / 180.0);
   EXPECT_LT((placed.trajectory().back() - truth.back()).head<2>().norm(), 0.05);
 }
 
