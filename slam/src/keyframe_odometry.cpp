@@ -264,20 +264,15 @@ bool KeyframeOdometry::add(const ScanFrame& frame) {
            : std::vector<Eigen::Vector2d>();
   const Pose2 last = scanPose(scans_.size() - 1);
   const std::optional<Pose2> constant = constantVelocityPrior(frame.timestamp);
-  CorrelativeMatch placed;  // the map's best pose where PSM fails (map_fallback), and the prior it came from
-  Pose2 placed_prior = fallback;
-  const bool from_odometry_prior = frame.odometry && last_odometry_;  // priors[0] is the odometry's
+  CorrelativeMatch placed;  // the map's pose around the odometry's prior, where PSM fails (map_fallback)
   for (std::size_t i = 0; i < priors.size(); ++i) {
     const Pose2 prior = between(keyframe.pose, priors[i]);
-    const bool from_odometry = i == 0 && from_odometry_prior;
+    const bool from_odometry = i == 0 && frame.odometry && last_odometry_;
     // The window of a prior without odometry is constant velocity's uncertainty (standing still included).
     const Pose2 motion = from_odometry || !constant ? between(last, priors[i]) : between(last, *constant);
     const CorrelativeMatch map =
         wide ? wideBasin(returns, prior, priorCovariance(motion, from_odometry)) : CorrelativeMatch();
-    if (map.converged && (i == 0 || !from_odometry_prior) && (!placed.converged || map.score > placed.score)) {
-      placed = map;
-      placed_prior = prior;
-    }
+    if (from_odometry) placed = map;
     const ScanMatch candidate = matcher_.match(frame.scan, map.converged ? map.pose : prior);
     if (!candidate.converged) continue;
     // The wide basin searched the map around the prior: a match that agrees with it, where the prior lays the
@@ -312,13 +307,11 @@ bool KeyframeOdometry::add(const ScanFrame& frame) {
       ++widened_;
     }
   }
-  // Where PSM failed from every prior, the map places the scan (WideBasinConfig::map_fallback): the wide
-  // basin's pose, refined against the local map below, or standing alone where it scores well enough.
+  // Where PSM failed from every prior and the log has odometry, the map places the scan
+  // (WideBasinConfig::map_fallback): the wide basin's pose around the odometry's prior, refined against the
+  // local map below, or standing alone where it scores well enough.
   const bool on_map = !m.converged && !outvoted && config_.wide_basin.map_fallback && placed.converged;
-  if (on_map) {
-    m.pose = placed.pose;
-    guess = placed_prior;
-  }
+  if (on_map) m.pose = placed.pose;  // refined from the odometry's prior (guess) along degenerate directions
   // The sensor's velocity since the previous scan (its own frame), to deskew the returns with.
   std::vector<Eigen::Vector2d> points;
   bool refined = false;

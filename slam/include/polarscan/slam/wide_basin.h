@@ -61,14 +61,17 @@ struct WideBasinConfig {
     * > 0 (1 m / 45 deg: orebro 10.2 m ATE, 3 m / 60 deg: 7.6 m). */
   double lost_window_translation = 3.0;
   double lost_window_rotation = 60.0 * M_PI / 180.0;
-  /** \brief Where PSM fails from every prior, the map places the scan instead of leaving it at the prior: it is
-    * refined against the local map (OdometryConfig::refinement) from the wide basin's best pose, and where that
-    * fails too, the basin's pose stands when it scores at least fallback_min_score, with the standard
-    * deviations fallback_sigma_*. Where the log has odometry, only the window around the odometry's prior
-    * counts (around constant velocity the map found a turn 78 deg the wrong way on the Radish fhw log). Without
-    * it, a failed match left the odometry's error in the trajectory: on the outdoor Radish freiburg-campus log,
-    * 39 of the 47 keyframe steps more than 4 deg off were failed matches (too few returns seen by both scans,
-    * turns on the spot where the wheels slip 5 deg per step); docs/slam.md; default true. */
+  /** \brief Where PSM fails from every prior and the log has odometry, the map places the scan instead of
+    * leaving it at the odometry's prior: it is refined against the local map (OdometryConfig::refinement) from
+    * the wide basin's pose around that prior, and where that fails too, the basin's pose stands when it scores
+    * at least fallback_min_score, with the standard deviations fallback_sigma_*. The odometry and constant
+    * velocity can outvote it and the odometry dispute it, as a match. Without odometry nothing could: around
+    * constant velocity the map found a turn 78 deg the wrong way on the Radish fhw log, and on orebro (no
+    * odometry) placements from constant velocity and standing still took the SLAM median from 8.35 to 12.2 m.
+    * Without the placement a failed match left the odometry's error in the trajectory: on the outdoor Radish
+    * freiburg-campus log, 39 of the 47 keyframe steps more than 4 deg off were failed matches (too few
+    * returns seen by both scans, turns on the spot where the wheels slip 5 deg per step); docs/slam.md;
+    * default true. */
   bool map_fallback = true;
   /** \brief The basin's score at which its pose stands alone [fraction]; default 0.5; range [0, 1]. */
   double fallback_min_score = 0.5;
