@@ -188,12 +188,9 @@ class KeyframeOdometry {
   /** \brief Converged matches the odometry disputed and the map could not settle so far (the odometry stood;
     * WideBasinConfig::dispute_margin). */
   std::size_t disputedMatches() const { return disputed_; }
-  /** \brief Scans whose match failed from every prior and that the map placed so far
-    * (WideBasinConfig::map_fallback). */
+  /** \brief Scans whose match failed from every prior and that the map placed so far (where the log has
+    * odometry; WideBasinConfig::map_fallback). */
   std::size_t placedOnMap() const { return placed_on_map_; }
-  /** \brief Scans whose PSM match failed from every prior and that the refinement against the local map
-    * placed from the wide basin's pose so far. */
-  std::size_t mapMatches() const { return by_map_; }
   /** \brief False once tracking runs in scan order (OdometryConfig::use_timestamps false, or a timestamp that
     * did not follow the previous scan's). */
   bool timestampsUsed() const { return timed_; }
@@ -251,7 +248,6 @@ class KeyframeOdometry {
   std::size_t outvoted_ = 0;
   std::size_t disputed_ = 0;
   std::size_t placed_on_map_ = 0;
-  std::size_t by_map_ = 0;
   std::size_t widened_ = 0;
   std::size_t refined_ = 0;
   LocalMap local_map_;
