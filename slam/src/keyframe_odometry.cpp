@@ -101,7 +101,7 @@ std::vector<Pose2> KeyframeOdometry::motionPriors(const ScanFrame& frame) const 
 
 Eigen::Matrix3d KeyframeOdometry::edgeCovariance(const Eigen::Matrix3d& match) const {
   const double t = config_.min_sigma_translation, r = config_.min_sigma_rotation;
-  return match + Eigen::Vector3d(t * t, t * t, r * r).asDiagonal().toDenseMatrix();
+  return match + diagonalCovariance(t, r);
 }
 
 Eigen::Matrix3d KeyframeOdometry::modelCovariance(const Pose2& motion, bool odometry) const {
@@ -114,7 +114,7 @@ Eigen::Matrix3d KeyframeOdometry::modelCovariance(const Pose2& motion, bool odom
     t = config_.prior_sigma_per_metre * d + config_.prior_sigma_per_radian * turn;
     r = config_.prior_sigma_per_radian * turn + 0.1 * config_.prior_sigma_per_metre * d;
   }
-  return edgeCovariance(Eigen::Vector3d(t * t, t * t, r * r).asDiagonal());
+  return edgeCovariance(diagonalCovariance(t, r));
 }
 
 Eigen::Matrix3d KeyframeOdometry::priorCovariance(const Pose2& motion, bool odometry) const {
@@ -176,7 +176,7 @@ bool KeyframeOdometry::fuse(ScanMatch& m, const Pose2& odometry_motion) const {
   m.pose.z() = wrapAngle(m.pose.z());
   // The covariance without the floors edgeCovariance() adds back.
   const double t = config_.min_sigma_translation, r = config_.min_sigma_rotation;
-  m.covariance = (fused - Eigen::Vector3d(t * t, t * t, r * r).asDiagonal().toDenseMatrix()).cwiseMax(0.0);
+  m.covariance = (fused - diagonalCovariance(t, r)).cwiseMax(0.0);
   m.covariance.diagonal() = m.covariance.diagonal().cwiseMax(1e-12);
   return true;
 }
@@ -220,7 +220,7 @@ void KeyframeOdometry::placeOnMap(ScanMatch& m, bool refined, double score, cons
   if (!refined) {
     if (!(score >= w.fallback_min_score)) return;  // the prior stands
     const double t = w.fallback_sigma_translation, r = w.fallback_sigma_rotation;
-    m.covariance = Eigen::Vector3d(t * t, t * t, r * r).asDiagonal();
+    m.covariance = diagonalCovariance(t, r);
   }
   m.converged = true;
   m.message.clear();

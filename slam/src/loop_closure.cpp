@@ -231,7 +231,7 @@ bool LoopClosureDetector::search(const std::vector<Keyframe>& keyframes, const C
   const Pose2 start = compose(between(keyframes[nearest].pose, keyframes[anchor].pose), found.pose);
   const double t = config_.search_sigma_translation, r = config_.search_sigma_rotation;
   closure.score = found.score;
-  return verify(keyframes, nearest, to, start, Eigen::Vector3d(t * t, t * t, r * r).asDiagonal(), true, closure);
+  return verify(keyframes, nearest, to, start, diagonalCovariance(t, r), true, closure);
 }
 
 bool LoopClosureDetector::verify(const std::vector<Keyframe>& keyframes, std::size_t from, std::size_t to,
@@ -262,7 +262,7 @@ bool LoopClosureDetector::verify(const std::vector<Keyframe>& keyframes, std::si
   if (largestTranslationSigma(m.covariance) > config_.max_sigma_translation) return reject(stats_.covariance);
   const double t = config_.min_sigma_translation, r = config_.min_sigma_rotation;
   const auto floored = [&](const Eigen::Matrix3d& c) -> Eigen::Matrix3d {
-    return c + Eigen::Vector3d(t * t, t * t, r * r).asDiagonal().toDenseMatrix();
+    return c + diagonalCovariance(t, r);
   };
   Eigen::Matrix3d match_covariance = floored(m.covariance);
   Eigen::Vector3d e = m.pose - guess;

@@ -17,6 +17,12 @@ void WindowBounds::validate(const char* stage) const {
     throwOutOfRange(stage, "min_window_rotation", min_rotation, "0 <= min <= max, finite");
 }
 
+namespace {
+void requirePositiveFinite(double value, const char* name) {
+  if (!(value > 0.0) || !std::isfinite(value)) throwOutOfRange("wide basin", name, value, "> 0");
+}
+}  // namespace
+
 void WideBasinConfig::validate() const {
   matcher.validate();
   if (keyframes < 1) throwOutOfRange("wide basin", "keyframes", static_cast<double>(keyframes), ">= 1");
@@ -27,16 +33,12 @@ void WideBasinConfig::validate() const {
   if (!(agreement_rotation >= 0.0)) throwOutOfRange("wide basin", "agreement_rotation", agreement_rotation, ">= 0");
   if (!(vote_margin >= 0.0)) throwOutOfRange("wide basin", "vote_margin", vote_margin, ">= 0");
   if (!(dispute_margin >= 0.0)) throwOutOfRange("wide basin", "dispute_margin", dispute_margin, ">= 0");
-  if (!(lost_window_translation > 0.0) || !std::isfinite(lost_window_translation))
-    throwOutOfRange("wide basin", "lost_window_translation", lost_window_translation, "> 0");
-  if (!(lost_window_rotation > 0.0) || !std::isfinite(lost_window_rotation))
-    throwOutOfRange("wide basin", "lost_window_rotation", lost_window_rotation, "> 0");
+  requirePositiveFinite(lost_window_translation, "lost_window_translation");
+  requirePositiveFinite(lost_window_rotation, "lost_window_rotation");
   if (!(fallback_min_score >= 0.0 && fallback_min_score <= 1.0))
     throwOutOfRange("wide basin", "fallback_min_score", fallback_min_score, "0 to 1");
-  if (!(fallback_sigma_translation > 0.0) || !std::isfinite(fallback_sigma_translation))
-    throwOutOfRange("wide basin", "fallback_sigma_translation", fallback_sigma_translation, "> 0");
-  if (!(fallback_sigma_rotation > 0.0) || !std::isfinite(fallback_sigma_rotation))
-    throwOutOfRange("wide basin", "fallback_sigma_rotation", fallback_sigma_rotation, "> 0");
+  requirePositiveFinite(fallback_sigma_translation, "fallback_sigma_translation");
+  requirePositiveFinite(fallback_sigma_rotation, "fallback_sigma_rotation");
 }
 
 CorrelativeMatcherConfig WideBasinConfig::defaultMatcher() {

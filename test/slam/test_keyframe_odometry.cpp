@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -127,6 +129,26 @@ TEST(KeyframeOdometry, ScansPsmCannotMatchArePlacedOnTheMap) {
   EXPECT_GE(placed.placedOnMap(), 10u);
   EXPECT_LT(headingError(placed, truth), 1.0 * M_PI / 180.0);
   EXPECT_LT((placed.trajectory().back() - truth.back()).head<2>().norm(), 0.05);
+}
+
+TEST(KeyframeOdometry, MapPlacementParametersOutOfRangeAreRefusedByName) {
+  const auto message = [](void (*spoil)(WideBasinConfig&)) {
+    OdometryConfig config;
+    spoil(config.wide_basin);
+    try {
+      KeyframeOdometry odometry(config);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message([](WideBasinConfig& w) { w.fallback_min_score = 1.5; }).find("fallback_min_score"), std::string::npos);
+  EXPECT_NE(message([](WideBasinConfig& w) { w.fallback_sigma_translation = std::nan(""); }).find("fallback_sigma_translation"),
+            std::string::npos);
+  EXPECT_NE(message([](WideBasinConfig& w) { w.fallback_sigma_rotation = -1.0; }).find("fallback_sigma_rotation"),
+            std::string::npos);
+  EXPECT_NE(message([](WideBasinConfig& w) { w.lost_window_translation = 0.0; }).find("lost_window_translation"),
+            std::string::npos);
 }
 
 TEST(KeyframeOdometry, MatchContradictingOnlyAStalledOdometryStands) {

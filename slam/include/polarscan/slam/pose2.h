@@ -42,5 +42,11 @@ inline Eigen::Matrix3d inverseCovariance(const Pose2& a, const Eigen::Matrix3d& 
   return j * cov_a * j.transpose();
 }
 
+/** \brief The covariance of independent errors: standard deviation `translation` on x and on y [m], `rotation`
+  * on theta [rad]. */
+inline Eigen::Matrix3d diagonalCovariance(double translation, double rotation) {
+  return Eigen::Vector3d(translation * translation, translation * translation, rotation * rotation).asDiagonal();
+}
+
 }  // namespace slam
 }  // namespace polarscan
