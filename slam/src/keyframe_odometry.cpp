@@ -218,7 +218,8 @@ void KeyframeOdometry::placeOnMap(ScanMatch& m, bool refined, double score, cons
                                   double timestamp, bool& outvoted) {
   const WideBasinConfig& w = config_.wide_basin;
   if (!refined) {
-    if (!(score >= w.fallback_min_score)) return;  // the prior stands
+    // Without odometry nothing checks a pose the basin placed alone (see map_fallback): the prior stands.
+    if (!odometry_motion || !(score >= w.fallback_min_score)) return;
     const double t = w.fallback_sigma_translation, r = w.fallback_sigma_rotation;
     m.covariance = diagonalCovariance(t, r);
   }
@@ -264,7 +265,12 @@ bool KeyframeOdometry::add(const ScanFrame& frame) {
            : std::vector<Eigen::Vector2d>();
   const Pose2 last = scanPose(scans_.size() - 1);
   const std::optional<Pose2> constant = constantVelocityPrior(frame.timestamp);
-  CorrelativeMatch placed;  // the map's pose around the odometry's prior, where PSM fails (map_fallback)
+  // The map's pose where PSM fails (map_fallback): around the odometry's prior; without odometry, the best of
+  // every prior's window and the lost-track window.
+  CorrelativeMatch placed;
+  const auto offer = [&placed, &odometry_motion](const CorrelativeMatch& map) {
+    if (!odometry_motion && map.converged && (!placed.converged || map.score > placed.score)) placed = map;
+  };
   for (std::size_t i = 0; i < priors.size(); ++i) {
     const Pose2 prior = between(keyframe.pose, priors[i]);
     const bool from_odometry = i == 0 && frame.odometry && last_odometry_;
@@ -273,6 +279,7 @@ bool KeyframeOdometry::add(const ScanFrame& frame) {
     const CorrelativeMatch map =
         wide ? wideBasin(returns, prior, priorCovariance(motion, from_odometry)) : CorrelativeMatch();
     if (from_odometry) placed = map;
+    offer(map);
     const ScanMatch candidate = matcher_.match(frame.scan, map.converged ? map.pose : prior);
     if (!candidate.converged) continue;
     // The wide basin searched the map around the prior: a match that agrees with it, where the prior lays the
@@ -301,15 +308,16 @@ bool KeyframeOdometry::add(const ScanFrame& frame) {
     const CorrelativeMatch map = wide_basin_.match(
         returns, still, SearchWindow{w.lost_window_translation, w.lost_window_translation, w.lost_window_rotation});
     const ScanMatch widest = map.converged ? matcher_.match(frame.scan, map.pose) : ScanMatch();
+    offer(map);
     if (widest.converged) {
       m = widest;
       guess = still;
       ++widened_;
     }
   }
-  // Where PSM failed from every prior and the log has odometry, the map places the scan
-  // (WideBasinConfig::map_fallback): the wide basin's pose around the odometry's prior, refined against the
-  // local map below, or standing alone where it scores well enough.
+  // Where PSM failed from every prior, the map places the scan (WideBasinConfig::map_fallback): the wide
+  // basin's pose refined against the local map below, or, where the log has odometry, standing alone where it
+  // scores well enough.
   const bool on_map = !m.converged && !outvoted && config_.wide_basin.map_fallback && placed.converged;
   if (on_map) m.pose = placed.pose;  // refined from the odometry's prior (guess) along degenerate directions
   // The sensor's velocity since the previous scan (its own frame), to deskew the returns with.

@@ -106,19 +106,24 @@ TEST(KeyframeOdometry, WithoutOdometryATurnBeyondEveryWindowIsFoundByTheLostTrac
   EXPECT_GT(finalHeadingError(1.0 * M_PI / 180.0), 20.0 * M_PI / 180.0) << "a narrow lost-track window misses it";
 }
 
-TEST(KeyframeOdometry, ScansPsmCannotMatchArePlacedOnTheMap) {
-  // The scanner turns on the spot, 0.06 rad per scan, and its wheels slip: the odometry says 1.6 times the turn
-  // (the Radish freiburg-campus log). After the first scan only every sixth beam returns, too few bearings for
-  // PSM (it needs 40 in common), so every match fails; the wide basin still finds the 31 returns on the map.
+/** \brief The scanner turns on the spot, 0.06 rad per scan for 13 scans; after the first scan only every sixth
+  * beam returns, too few bearings for PSM (it needs 40 in common), so every match fails, while the wide basin
+  * still finds the 31 returns on the map. No odometry. */
+std::vector<ScanFrame> sparseTurn(std::vector<Pose2>* truth) {
   std::vector<double> headings;
   for (std::size_t i = 0; i < 13; ++i) headings.push_back(0.06 * static_cast<double>(i));
-  std::vector<Pose2> truth;
-  std::vector<ScanFrame> frames = turnOnTheSpot(headings, 7, &truth);
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    for (std::size_t b = 0; b < frames[i].scan.ranges.size() && i > 0; ++b)
+  std::vector<ScanFrame> frames = turnOnTheSpot(headings, 7, truth);
+  for (std::size_t i = 1; i < frames.size(); ++i)
+    for (std::size_t b = 0; b < frames[i].scan.ranges.size(); ++b)
       if (b % 6 != 0) frames[i].scan.ranges[b] = std::numeric_limits<float>::quiet_NaN();
-    frames[i].odometry = Pose2(truth[i].x(), truth[i].y(), 1.6 * truth[i].z());
-  }
+  return frames;
+}
+
+TEST(KeyframeOdometry, ScansPsmCannotMatchArePlacedOnTheMap) {
+  // The wheels slip: the odometry says 1.6 times the turn (the Radish freiburg-campus log).
+  std::vector<Pose2> truth;
+  std::vector<ScanFrame> frames = sparseTurn(&truth);
+  for (std::size_t i = 0; i < frames.size(); ++i) frames[i].odometry = Pose2(truth[i].x(), truth[i].y(), 1.6 * truth[i].z());
   OdometryConfig config;
   const KeyframeOdometry placed = trackWith(config, frames, truth.front());
   config.wide_basin.map_fallback = false;
@@ -126,6 +131,23 @@ TEST(KeyframeOdometry, ScansPsmCannotMatchArePlacedOnTheMap) {
   EXPECT_EQ(left.placedOnMap(), 0u);
   EXPECT_GE(left.failedMatches(), 10u) << "PSM cannot match the sparse scans";
   EXPECT_GT(headingError(left, truth), 10.0 * M_PI / 180.0) << "the slipping odometry stands";
+  EXPECT_GE(placed.placedOnMap(), 10u);
+  EXPECT_LT(headingError(placed, truth), 1.0 * M_PI / 180.0);
+  EXPECT_LT((placed.trajectory().back() - truth.back()).head<2>().norm(), 0.05);
+}
+
+TEST(KeyframeOdometry, WithoutOdometryScansPsmCannotMatchArePlacedWhereTheLocalMapRefinesThem) {
+  // No odometry: constant velocity and standing still are the priors, and the map's best pose over their
+  // windows and the lost-track window is placed where the point-to-line refinement confirms it (the Radish
+  // orebro log: a spin on the spot, then a corridor where PSM finds the translation unobservable).
+  std::vector<Pose2> truth;
+  const std::vector<ScanFrame> frames = sparseTurn(&truth);
+  OdometryConfig config;
+  const KeyframeOdometry placed = trackWith(config, frames, truth.front());
+  config.wide_basin.map_fallback = false;
+  const KeyframeOdometry left = trackWith(config, frames, truth.front());
+  EXPECT_GE(left.failedMatches(), 10u) << "PSM cannot match the sparse scans";
+  EXPECT_GT(headingError(left, truth), 10.0 * M_PI / 180.0) << "the priors stand";
   EXPECT_GE(placed.placedOnMap(), 10u);
   EXPECT_LT(headingError(placed, truth), 1.0 * M_PI / 180.0);
   EXPECT_LT((placed.trajectory().back() - truth.back()).head<2>().norm(), 0.05);

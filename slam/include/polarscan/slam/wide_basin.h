@@ -61,13 +61,16 @@ struct WideBasinConfig {
     * > 0 (1 m / 45 deg: orebro 10.2 m ATE, 3 m / 60 deg: 7.6 m). */
   double lost_window_translation = 3.0;
   double lost_window_rotation = 60.0 * M_PI / 180.0;
-  /** \brief Where PSM fails from every prior and the log has odometry, the map places the scan instead of
-    * leaving it at the odometry's prior: it is refined against the local map (OdometryConfig::refinement) from
-    * the wide basin's pose around that prior, and where that fails too, the basin's pose stands when it scores
-    * at least fallback_min_score, with the standard deviations fallback_sigma_*. The odometry and constant
-    * velocity can outvote it and the odometry dispute it, as a match. Without odometry nothing could: around
-    * constant velocity the map found a turn 78 deg the wrong way on the Radish fhw log, and on orebro (no
-    * odometry) placements from constant velocity and standing still took the SLAM median from 8.35 to 12.2 m.
+  /** \brief Where PSM fails from every prior, the map places the scan instead of leaving it at the prior: it is
+    * refined against the local map (OdometryConfig::refinement) from the wide basin's pose (around the
+    * odometry's prior; without odometry, the best-scoring of every prior's window and the lost-track window),
+    * and where the log has odometry and that refinement fails, the basin's pose stands when it scores at least
+    * fallback_min_score, with the standard deviations fallback_sigma_*. The odometry and constant velocity can
+    * outvote a placement and the odometry dispute it, as a match. Without odometry nothing could, so a pose the
+    * basin found is placed only where the refinement confirms it: basin poses alone, around constant velocity,
+    * found a turn 78 deg the wrong way on the Radish fhw log and took orebro (no odometry) from 8.35 to 12.2 m;
+    * refined placements took orebro to 6.19 m (a spin on the spot, then a corridor where PSM finds the
+    * translation unobservable and constant velocity went on spinning 42 deg per keyframe).
     * Without the placement a failed match left the odometry's error in the trajectory: on the outdoor Radish
     * freiburg-campus log, 39 of the 47 keyframe steps more than 4 deg off were failed matches (too few
     * returns seen by both scans, turns on the spot where the wheels slip 5 deg per step); docs/slam.md;
