@@ -319,7 +319,7 @@ bool KeyframeOdometry::add(const ScanFrame& frame) {
   // basin's pose refined against the local map below, or, where the log has odometry, standing alone where it
   // scores well enough.
   const bool on_map = !m.converged && !outvoted && config_.wide_basin.map_fallback && placed.converged;
-  if (on_map) m.pose = placed.pose;  // refined from the odometry's prior (guess) along degenerate directions
+  if (on_map) m.pose = placed.pose;  // refined from the first prior (guess) along degenerate directions
   // The sensor's velocity since the previous scan (its own frame), to deskew the returns with.
   std::vector<Eigen::Vector2d> points;
   bool refined = false;
