@@ -80,8 +80,8 @@ TEST(LoopClosureCandidates, AConfirmedClosureNearbyShortensTheUncertaintyOfARevi
 
 // Out along the loop room's lower corridor and back, keyframes 1 m apart, turning on the spot at the end to look
 // along the way out again; the estimates of the way back are 0.4 m and 3 deg off (drift), so this revisit of
-// keyframe 1 is searched by branch and bound. The last scan
-// returns on every sixth beam only (31 of 181; a crowd): too few bearings for PSM, which needs 40 in common.
+// keyframe 1 is searched by branch and bound. The last scan returns on every sixth beam only (31 of 181; a
+// crowd): too few bearings for PSM, which needs 40 in common.
 struct SparseRevisit {
   std::vector<Keyframe> keyframes;
   std::vector<PoseConstraint> odometry;
@@ -100,15 +100,14 @@ struct SparseRevisit {
       if (i == 23)
         for (std::size_t b = 0; b < k.scan.ranges.size(); ++b)
           if (b % 6 != 0) k.scan.ranges[b] = std::numeric_limits<float>::quiet_NaN();
-      k.points = deskewedPoints(k.scan, Pose2::Zero(), ScanTiming(), 20.0);
+      k.points = deskewedPoints(k.scan, Pose2::Zero(), ScanTiming(), LoopClosureConfig().refinement.max_range);
       k.pose = back ? compose(drift, p) : p;
       keyframes.push_back(k);
       truth.push_back(p);
     }
-    const double st = 0.05, sr = 0.5 * M_PI / 180.0;
     for (std::size_t i = 0; i + 1 < keyframes.size(); ++i)
       odometry.push_back({i, i + 1, between(keyframes[i].pose, keyframes[i + 1].pose),
-                          Eigen::Vector3d(st * st, st * st, sr * sr).asDiagonal(), true});
+                          diagonalCovariance(0.05, 0.5 * M_PI / 180.0), true});
   }
 };
 
