@@ -1,5 +1,6 @@
 #include <polarscan/registration/polar_scan_matcher.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -167,7 +168,9 @@ PsmResult PolarScanMatcher::match(const PolarScan& current, const Eigen::Vector3
 
 std::size_t PolarScanMatcher::correlationLags() const {
   // At least the median filter's window less one, plus one for the resampling between beams.
-  const double span = config_.matching.residual_correlation_span / reference_.geometry.angle_increment;
+  // No more lags than beams (a grid of tiny increments would not fit a size_t).
+  const double span = std::min(config_.matching.residual_correlation_span / reference_.geometry.angle_increment,
+                               static_cast<double>(reference_.geometry.beam_count));
   return static_cast<std::size_t>(std::max(static_cast<double>(config_.preprocessing.median_window), std::round(span)));
 }
 
@@ -298,10 +301,10 @@ PolarScanMatcher::Run PolarScanMatcher::iterate(const Eigen::Vector3d& start, bo
   orientation_options.max_error = m.max_error;
   orientation_options.weighting_factor = m.weighting_factor;
   // A motion bound keeps the first search, and so its peaks and their rivals, within what the robot can turn.
+  // In double before the cast: a bound of many beams (a tiny increment) would not fit an int.
+  const double bound_beams = std::floor(m.max_motion_rotation / increment);
   const int first_window =
-      std::isfinite(m.max_motion_rotation)
-          ? std::max(1, std::min(m.orientation_window, static_cast<int>(std::floor(m.max_motion_rotation / increment))))
-          : m.orientation_window;
+      bound_beams < m.orientation_window ? std::max(1, static_cast<int>(bound_beams)) : m.orientation_window;
   Run run;
   run.selection = select;
   const auto fail = [&run](PsmFailure reason, const std::string& message) {

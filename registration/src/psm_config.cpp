@@ -29,8 +29,12 @@ SensorDefaults scaledLms200(const ScanGeometry& g, double range_max) {
   SensorDefaults d;
   d.range_max = range_max;
   d.min_valid_points = 40;
-  d.orientation_window = std::max(1, static_cast<int>(std::lround(20.0 * beams_per_degree)));
-  d.orientation_refine_window = std::max(1, static_cast<int>(std::lround(5.0 * beams_per_degree)));
+  // At most the grid's beams: a grid of tiny increments would not fit an int.
+  const auto window = [&](double degrees) {
+    return std::max(1, static_cast<int>(std::lround(std::min(degrees * beams_per_degree, static_cast<double>(g.beam_count)))));
+  };
+  d.orientation_window = window(20.0);
+  d.orientation_refine_window = window(5.0);
   return d;
 }
 

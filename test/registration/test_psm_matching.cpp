@@ -333,6 +333,25 @@ TEST(PsmFailures, MaxIterationsIsAFailureOnlyWhenAskedFor) {
 
 // --- covariance -----------------------------------------------------------------------------------
 
+TEST(PsmFailures, AGridOfTinyIncrementsOverflowsNoWindow) {
+  // Fuzz finding: at 1e-13 rad per beam a 0.35 rad motion bound is 3.5e12 beams, which the first orientation
+  // window was cast to int from (UBSan: float-cast-overflow; the sanitizer stage runs this test). The
+  // windows and the residual correlation's lags are now at most the grid's beams.
+  PolarScan scan;
+  scan.geometry.angle_min = -0.5;
+  scan.geometry.angle_increment = 1e-13;
+  scan.geometry.beam_count = 181;
+  for (std::size_t i = 0; i < scan.geometry.beam_count; ++i) scan.ranges.push_back(2.0f + 0.01f * static_cast<float>(i % 7));
+  PsmConfig config;
+  config.matching.max_motion_rotation = 0.35;
+  PolarScanMatcher matcher;
+  matcher.setConfig(resolvePsmConfig(config, scan.geometry, std::nullopt));
+  matcher.setReference(scan);
+  const PsmResult r = matcher.match(scan, Eigen::Vector3d::Zero());
+  EXPECT_TRUE(r.pose.allFinite());
+  EXPECT_TRUE(r.converged || !r.message.empty()) << "a failure says why";
+}
+
 TEST(PsmFailures, MotionBoundFailsAMatchThatEndsFartherFromTheGuess) {
   // The true motion is 0.36 m / 5 deg from the zero guess: within a 0.5 m / 0.2 rad bound the match stands,
   // beyond a 0.3 m bound it fails (a caller then keeps its guess, as the evaluation does).
