@@ -31,7 +31,8 @@ SensorDefaults scaledLms200(const ScanGeometry& g, double range_max) {
   d.min_valid_points = 40;
   // At most the grid's beams: a grid of tiny increments would not fit an int.
   const auto window = [&](double degrees) {
-    return std::max(1, static_cast<int>(std::lround(std::min(degrees * beams_per_degree, static_cast<double>(g.beam_count)))));
+    const double beams = std::min(degrees * beams_per_degree, static_cast<double>(g.beam_count));
+    return std::max(1, static_cast<int>(std::lround(beams)));
   };
   d.orientation_window = window(20.0);
   d.orientation_refine_window = window(5.0);

@@ -331,8 +331,6 @@ TEST(PsmFailures, MaxIterationsIsAFailureOnlyWhenAskedFor) {
   EXPECT_EQ(psm.getFailureReason(), PsmFailure::kMaxIterations);
 }
 
-// --- covariance -----------------------------------------------------------------------------------
-
 TEST(PsmFailures, AGridOfTinyIncrementsOverflowsNoWindow) {
   // Fuzz finding: at 1e-13 rad per beam a 0.35 rad motion bound is 3.5e12 beams, which the first orientation
   // window was cast to int from (UBSan: float-cast-overflow; the sanitizer stage runs this test). The
@@ -351,6 +349,8 @@ TEST(PsmFailures, AGridOfTinyIncrementsOverflowsNoWindow) {
   EXPECT_TRUE(r.pose.allFinite());
   EXPECT_TRUE(r.converged || !r.message.empty()) << "a failure says why";
 }
+
+// --- covariance -----------------------------------------------------------------------------------
 
 TEST(PsmFailures, MotionBoundFailsAMatchThatEndsFartherFromTheGuess) {
   // The true motion is 0.36 m / 5 deg from the zero guess: within a 0.5 m / 0.2 rad bound the match stands,

@@ -119,21 +119,29 @@ std::vector<ScanFrame> sparseTurn(std::vector<Pose2>* truth) {
   return frames;
 }
 
-TEST(KeyframeOdometry, ScansPsmCannotMatchArePlacedOnTheMap) {
-  // The wheels slip: the odometry says 1.6 times the turn (the Radish freiburg-campus log).
-  std::vector<Pose2> truth;
-  std::vector<ScanFrame> frames = sparseTurn(&truth);
-  for (std::size_t i = 0; i < frames.size(); ++i) frames[i].odometry = Pose2(truth[i].x(), truth[i].y(), 1.6 * truth[i].z());
+/** \brief `frames` (sparseTurn's) tracked with and without WideBasinConfig::map_fallback: without it PSM's
+  * failures leave the heading more than 10 deg off (`left_because` says what stands instead); with it the map
+  * places the scans and the scanner ends within 1 deg and 5 cm. */
+void expectThePlacementTracksTheSparseTurn(const std::vector<ScanFrame>& frames, const std::vector<Pose2>& truth,
+                                           const char* left_because) {
   OdometryConfig config;
   const KeyframeOdometry placed = trackWith(config, frames, truth.front());
   config.wide_basin.map_fallback = false;
   const KeyframeOdometry left = trackWith(config, frames, truth.front());
   EXPECT_EQ(left.placedOnMap(), 0u);
   EXPECT_GE(left.failedMatches(), 10u) << "PSM cannot match the sparse scans";
-  EXPECT_GT(headingError(left, truth), 10.0 * M_PI / 180.0) << "the slipping odometry stands";
+  EXPECT_GT(headingError(left, truth), 10.0 * M_PI / 180.0) << left_because;
   EXPECT_GE(placed.placedOnMap(), 10u);
   EXPECT_LT(headingError(placed, truth), 1.0 * M_PI / 180.0);
   EXPECT_LT((placed.trajectory().back() - truth.back()).head<2>().norm(), 0.05);
+}
+
+TEST(KeyframeOdometry, ScansPsmCannotMatchArePlacedOnTheMap) {
+  // The wheels slip: the odometry says 1.6 times the turn (the Radish freiburg-campus log).
+  std::vector<Pose2> truth;
+  std::vector<ScanFrame> frames = sparseTurn(&truth);
+  for (std::size_t i = 0; i < frames.size(); ++i) frames[i].odometry = Pose2(truth[i].x(), truth[i].y(), 1.6 * truth[i].z());
+  expectThePlacementTracksTheSparseTurn(frames, truth, "the slipping odometry stands");
 }
 
 TEST(KeyframeOdometry, WithoutOdometryScansPsmCannotMatchArePlacedWhereTheLocalMapRefinesThem) {
@@ -142,15 +150,7 @@ TEST(KeyframeOdometry, WithoutOdometryScansPsmCannotMatchArePlacedWhereTheLocalM
   // orebro log: a spin on the spot, then a corridor where PSM finds the translation unobservable).
   std::vector<Pose2> truth;
   const std::vector<ScanFrame> frames = sparseTurn(&truth);
-  OdometryConfig config;
-  const KeyframeOdometry placed = trackWith(config, frames, truth.front());
-  config.wide_basin.map_fallback = false;
-  const KeyframeOdometry left = trackWith(config, frames, truth.front());
-  EXPECT_GE(left.failedMatches(), 10u) << "PSM cannot match the sparse scans";
-  EXPECT_GT(headingError(left, truth), 10.0 * M_PI / 180.0) << "the priors stand";
-  EXPECT_GE(placed.placedOnMap(), 10u);
-  EXPECT_LT(headingError(placed, truth), 1.0 * M_PI / 180.0);
-  EXPECT_LT((placed.trajectory().back() - truth.back()).head<2>().norm(), 0.05);
+  expectThePlacementTracksTheSparseTurn(frames, truth, "the priors stand");
 }
 
 TEST(KeyframeOdometry, MapPlacementParametersOutOfRangeAreRefusedByName) {

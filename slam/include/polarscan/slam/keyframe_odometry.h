@@ -188,8 +188,8 @@ class KeyframeOdometry {
   /** \brief Converged matches the odometry disputed and the map could not settle so far (the odometry stood;
     * WideBasinConfig::dispute_margin). */
   std::size_t disputedMatches() const { return disputed_; }
-  /** \brief Scans whose match failed from every prior and that the map placed so far (where the log has
-    * odometry; WideBasinConfig::map_fallback). */
+  /** \brief Scans whose match failed from every prior and that the map placed so far (without odometry only
+    * where the refinement confirmed the pose; WideBasinConfig::map_fallback). */
   std::size_t placedOnMap() const { return placed_on_map_; }
   /** \brief False once tracking runs in scan order (OdometryConfig::use_timestamps false, or a timestamp that
     * did not follow the previous scan's). */
