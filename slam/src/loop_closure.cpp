@@ -53,7 +53,7 @@ CorrelativeMatcherConfig LoopClosureConfig::defaultCorrelative() {
   CorrelativeMatcherConfig m;
   m.grid.resolution = 0.1;  // PSM refines it: 10 cm halves the angles and quarters the grid of 5 cm
   m.grid.sigma = 0.1;
-  m.depth = 6;              // 3.2 m blocks
+  m.depth = 7;              // 6.4 m blocks: a 25 m window is 8 x 8 roots per angle
   m.min_score = 0.55;
   return m;
 }

@@ -75,7 +75,7 @@ TEST(SlamOptions, EachOptionReachesItsField) {
                                    option("wide_basin_vote", ".inf"),
                                    option("dispute_margin", "0.2"), option("wide_basin_penalty", "0.2"),
                                    option("scan_timing", "6.67,13.33"), option("map_resolution", "0.1"),
-                                   option("reference_map", "true"), option("search_radius", "12"),
+                                   option("reference_map", "true"), option("search_radius", "30"),
                                    option("closure_search_sigma", ".inf"), option("max_candidates", "2")});
   const slam::OdometryConfig& o = s.slam.odometry;
   EXPECT_TRUE(o.matcher.robust);
@@ -102,8 +102,8 @@ TEST(SlamOptions, EachOptionReachesItsField) {
   EXPECT_DOUBLE_EQ(o.timing.sweep_duration, 6.67e-3);
   EXPECT_DOUBLE_EQ(o.timing.interlace_delay, 13.33e-3);
   EXPECT_EQ(s.map.resolution, 0.1);
-  EXPECT_EQ(s.slam.loop_closure.search_radius, 12.0);
-  EXPECT_EQ(s.slam.loop_closure.max_search_radius, 12.0);  // raised to the search radius
+  EXPECT_EQ(s.slam.loop_closure.search_radius, 30.0);
+  EXPECT_EQ(s.slam.loop_closure.max_search_radius, 30.0);  // raised to the search radius
   EXPECT_EQ(s.slam.loop_closure.max_candidates, 2u);
   EXPECT_TRUE(s.slam.loop_closure.matcher.robust);  // the loop verifier runs the odometry's matcher
   // A later value of an option wins, as a later flag does.

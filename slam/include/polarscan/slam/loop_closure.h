@@ -27,8 +27,9 @@ struct LoopClosureConfig {
   /** \brief Standard deviations of the accumulated uncertainty added to search_radius [sigma]; default 3;
     * range >= 0. */
   double sigma_count = 3.0;
-  /** \brief Largest search radius, however uncertain [m]; default 10; range >= search_radius. */
-  double max_search_radius = 10.0;
+  /** \brief Largest search radius, however uncertain [m]; default 25 (the window's largest); range >=
+    * search_radius. */
+  double max_search_radius = 25.0;
   /** \brief Candidates lie at least this many keyframes back (1 would repeat the odometry edge)
     * [keyframes]; default 2; range >= 2. */
   std::size_t min_keyframe_gap = 2;
@@ -42,14 +43,14 @@ struct LoopClosureConfig {
     * min_window_*, and PSM verifies from the best pose; at or below it, PSM verifies from the guess alone;
     * default 0.25 (PSM converges from about 0.5 m); range > 0. */
   double guess_search_sigma = 0.25;
-  /** \brief The branch and bound search (grid 10 cm, sigma 10 cm, depth 6: 3.2 m blocks; min_score 0.55). A
+  /** \brief The branch and bound search (grid 10 cm, sigma 10 cm, depth 7: 6.4 m blocks; min_score 0.55). A
     * candidate whose submap another candidate of the same keyframe shares is searched once. */
   CorrelativeMatcherConfig correlative = defaultCorrelative();
   /** \brief Keyframes of a candidate's submap, centred on it [keyframes]; default 10; range >= 1. */
   std::size_t submap_keyframes = 10;
   /** \brief Half-widths of the search window, sigma_count times the accumulated uncertainty, within these
-    * bounds: translation 7 to 15 m, rotation 30 to 60 deg. */
-  WindowBounds window{7.0, 15.0, 30.0 * M_PI / 180.0, 60.0 * M_PI / 180.0};
+    * bounds: translation 7 to 25 m, rotation 30 to 60 deg. */
+  WindowBounds window{7.0, 25.0, 30.0 * M_PI / 180.0, 60.0 * M_PI / 180.0};
   /** \brief Standard deviations of the branch and bound's pose, which PSM must stay near (the Mahalanobis
     * gate) [m], [rad]; defaults 0.1 and 2 deg (a few cells and angular steps); range > 0. */
   double search_sigma_translation = 0.1;
