@@ -110,7 +110,7 @@ void BM_DetectAndRestoreOneScan(benchmark::State& state) {
   for (auto _ : state) {
     const MovedReturns& moved = detector.detect(sp.reference, sp.current, truth, covariance);
     targets = moved.targets.size();
-    benchmark::DoNotOptimize(restorer.restore(sp.reference, moved.targets).data());
+    benchmark::DoNotOptimize(restorer.restore(sp.reference, moved.targets, detector.getSegmentation()).data());
   }
   state.counters["targets"] = static_cast<double>(targets);
 }

@@ -40,15 +40,22 @@ void computeCurvatureFunction(const ScanPoints& points, const ScanSegmentation& 
   out.value.assign(n, std::numeric_limits<double>::quiet_NaN());
   out.gradient.assign(n, 0.0);
   out.arc_length.assign(n, 0.0);
-  for (std::size_t k = 0; k < segmentation.segments.size(); ++k) {
-    if (only && !(*only)[k]) continue;
-    const Segment& s = segmentation.segments[k];
+  if (only && only->size() != n)
+    throw std::invalid_argument("curvature function: " + std::to_string(only->size()) + " beam flags for " +
+                                std::to_string(n) + " points");
+  const auto wanted = [only](std::size_t i) { return !only || (*only)[i] != 0; };
+  for (const Segment& s : segmentation.segments) {
+    bool any = !only;
+    for (std::size_t i = s.first; !any && i <= s.last; ++i) any = wanted(i);
+    if (!any) continue;
     for (std::size_t i = s.first + 1; i <= s.last; ++i)
       out.arc_length[i] = out.arc_length[i - 1] + (points[i] - points[i - 1]).norm();
     if (s.first == s.last) continue;  // one point: no direction
-    // Eq. (10): extend the chain end e while the path i..e stays shorter than its chord plus U.
+    // Eq. (10): extend the chain end e while the path i..e stays shorter than its chord plus U. The end of
+    // any earlier point's chain is a valid start for i's (triangle inequality), so beams can be skipped.
     std::size_t end = s.first + 1;
     for (std::size_t i = s.first; i < s.last; ++i) {
+      if (!wanted(i) && !(i + 1 == s.last && wanted(s.last))) continue;
       if (end < i + 1) end = i + 1;
       while (end < s.last &&
              out.arc_length[end + 1] - out.arc_length[i] < (points[end + 1] - points[i]).norm() + length_tolerance)
@@ -59,6 +66,7 @@ void computeCurvatureFunction(const ScanPoints& points, const ScanSegmentation& 
     }
     out.maximum_length[s.last] = out.maximum_length[s.last - 1];
     out.value[s.last] = out.value[s.last - 1];  // g_N = g_{N-1}
+    if (only) continue;
     for (std::size_t i = s.first; i < s.last; ++i) out.gradient[i] = wrapAngle(out.value[i + 1] - out.value[i]);  // Eq. (12)
   }
 }

@@ -53,15 +53,15 @@ Eigen::Vector2d cartesianLinear(const Eigen::Vector2d& left, const Eigen::Vector
   return left + (right - left) * fraction(j, is, ie);  // Eqs. (21)-(22)
 }
 
-double reconstructChain(const Eigen::Vector2d& left, const Eigen::Vector2d& right, const double* directions,
+double reconstructChain(const Eigen::Vector2d& left, const Eigen::Vector2d& right, const Eigen::Vector2d* steps,
                         std::size_t l, Eigen::Vector2d* out) {
   const double step = (right - left).norm() / static_cast<double>(l + 1);  // Eq. (16) over l + 1 gaps
   Eigen::Vector2d p = left;
   for (std::size_t k = 0; k < l; ++k) {  // Eqs. (17)-(18)
-    p += step * Eigen::Vector2d(std::cos(directions[k]), std::sin(directions[k]));
+    p += step * steps[k];
     out[k] = p;
   }
-  const Eigen::Vector2d end = p + step * Eigen::Vector2d(std::cos(directions[l]), std::sin(directions[l]));
+  const Eigen::Vector2d end = p + step * steps[l];
   const double closure_error = (end - right).norm();
   const Eigen::Vector2d reached = end - left;
   const double reached_sq = reached.squaredNorm();
@@ -90,7 +90,7 @@ bool usableNeighbour(const RunContext& c, long k, std::size_t anchor) {
 }  // namespace
 
 RunRestoration restoreRun(const RunContext& c, std::size_t is, std::size_t ie, Interpolation method,
-                          std::vector<double>& scratch, Eigen::Vector2d* out) {
+                          std::vector<Eigen::Vector2d>& scratch, Eigen::Vector2d* out) {
   const std::size_t left = is - 1;
   const std::size_t right = ie + 1;
   const std::size_t l = ie - is + 1;
@@ -123,8 +123,9 @@ RunRestoration restoreRun(const RunContext& c, std::size_t is, std::size_t ie, I
     for (std::size_t j = is; j <= ie; ++j) out[j - is] = cartesianLinear(c.points[left], c.points[right], j, is, ie);
     return result;
   }
-  scratch.resize(l + 1);  // the step directions from is-1 to ie+1, step k at its middle is-1 + k + 1/2
+  scratch.resize(l + 1);  // the unit step directions from is-1 to ie+1, step k at its middle is-1 + k + 1/2
   const auto stepMiddle = [&](std::size_t k) { return static_cast<double>(left + k) + 0.5; };
+  const auto unit = [](double angle) { return Eigen::Vector2d(std::cos(angle), std::sin(angle)); };
   if (result.used == Interpolation::kPolynomial) {
     // Eq. (19) with n = 3, in beams relative to is - 1 and angles unwrapped around g_{is-1} (well
     // conditioned at 1081 beams).
@@ -136,12 +137,19 @@ RunRestoration restoreRun(const RunContext& c, std::size_t is, std::size_t ie, I
     const Eigen::Vector4d a = fitCubic(t, g);  // Eq. (20)
     for (std::size_t k = 0; k <= l; ++k) {
       const double x = stepMiddle(k) - static_cast<double>(left);
-      scratch[k] = g_left.value + ((a[0] * x + a[1]) * x + a[2]) * x + a[3];
+      scratch[k] = unit(g_left.value + ((a[0] * x + a[1]) * x + a[2]) * x + a[3]);
     }
   } else if (result.used == Interpolation::kLinear) {
-    for (std::size_t k = 0; k <= l; ++k) scratch[k] = linearCurvature(g_left, g_right, stepMiddle(k));
+    // Eq. (15) turns the direction by the same angle at every step: each step is the one before turned by it.
+    const Eigen::Vector2d turn =
+        unit(wrapAngle(g_right.value - g_left.value) / (g_right.position - g_left.position));
+    scratch[0] = unit(linearCurvature(g_left, g_right, stepMiddle(0)));
+    for (std::size_t k = 1; k <= l; ++k) {
+      const Eigen::Vector2d& u = scratch[k - 1];
+      scratch[k] = Eigen::Vector2d(turn.x() * u.x() - turn.y() * u.y(), turn.y() * u.x() + turn.x() * u.y());
+    }
   } else {
-    for (std::size_t k = 0; k <= l; ++k) scratch[k] = nearestCurvature(g_left.value, g_right.value, k, l);
+    for (std::size_t k = 0; k <= l; ++k) scratch[k] = unit(nearestCurvature(g_left.value, g_right.value, k, l));
   }
   result.closure_error = reconstructChain(c.points[left], c.points[right], scratch.data(), l, out);
   if (!(result.closure_error <= c.max_chain_closure * (c.points[right] - c.points[left]).norm())) {  // NaN too

@@ -38,6 +38,20 @@ const ScanPoints& ScanRestorer::restore(const PolarScan& scan) {
 }
 
 const ScanPoints& ScanRestorer::restore(const PolarScan& scan, const std::vector<RestorationTarget>& targets) {
+  return restoreGiven(scan, targets, nullptr);
+}
+
+const ScanPoints& ScanRestorer::restore(const PolarScan& scan, const std::vector<RestorationTarget>& targets,
+                                        const ScanSegmentation& segmentation) {
+  if (segmentation.segment_index.size() != scan.ranges.size() || segmentation.breakpoint.size() != scan.ranges.size())
+    throw std::invalid_argument("restoration: the given segmentation has " +
+                                std::to_string(segmentation.segment_index.size()) + " beams for a " +
+                                std::to_string(scan.ranges.size()) + "-beam scan");
+  return restoreGiven(scan, targets, &segmentation);
+}
+
+const ScanPoints& ScanRestorer::restoreGiven(const PolarScan& scan, const std::vector<RestorationTarget>& targets,
+                                             const ScanSegmentation* segmentation) {
   for (std::size_t k = 0; k < targets.size(); ++k) {
     const RestorationTarget& t = targets[k];
     if (t.first > t.last || t.last >= scan.ranges.size() || (k > 0 && t.first <= targets[k - 1].last))
@@ -45,20 +59,26 @@ const ScanPoints& ScanRestorer::restore(const PolarScan& scan, const std::vector
                                   "-" + std::to_string(t.last) + ") is off the " + std::to_string(scan.ranges.size()) +
                                   "-beam scan or not after the previous target");
   }
-  if (!prepare(scan)) return output_;
-  // The interpolations read the curvature function of the anchors' segments only (beams first-2..last+2).
-  const ScanSegmentation& seg = diagnostics_.segmentation;
-  segment_needed_.assign(seg.segments.size(), 0);
+  if (!prepare(scan, segmentation)) return output_;
+  // The interpolations read the curvature function beside the targets only: g at the anchors first-1 and
+  // last+1, the polynomial's also at its outer samples first-2 and last+2 (and the arc length of their
+  // segments).
+  const std::size_t n = scan.ranges.size();
+  const std::size_t reach = parameters_.interpolation == Interpolation::kPolynomial ? 2 : 1;
+  beam_needed_.assign(n, 0);
   for (const RestorationTarget& t : targets)
-    for (std::size_t i = t.first < 2 ? 0 : t.first - 2; i <= t.last + 2 && i < seg.segment_index.size(); ++i)
-      if (seg.segment_index[i] >= 0) segment_needed_[static_cast<std::size_t>(seg.segment_index[i])] = 1;
-  computeCurvatureFunction(points_, seg, parameters_.length_tolerance, diagnostics_.curvature, &segment_needed_);
+    for (std::size_t d = 1; d <= reach; ++d) {
+      if (t.first >= d) beam_needed_[t.first - d] = 1;
+      if (t.last + d < n) beam_needed_[t.last + d] = 1;
+    }
+  computeCurvatureFunction(points_, diagnostics_.segmentation, parameters_.length_tolerance, diagnostics_.curvature,
+                           &beam_needed_);
   diagnostics_.targets = targets;
   restoreTargets(scan.geometry.beam_count);
   return output_;
 }
 
-bool ScanRestorer::prepare(const PolarScan& scan) {
+bool ScanRestorer::prepare(const PolarScan& scan, const ScanSegmentation* segmentation) {
   scan.geometry.validate();
   if (scan.ranges.size() != scan.geometry.beam_count)
     throw ScanModelError("PolarScan has " + std::to_string(scan.ranges.size()) + " ranges for " +
@@ -77,7 +97,10 @@ bool ScanRestorer::prepare(const PolarScan& scan) {
     diagnostics_.note = "fewer than 3 returns: passed through unchanged";
     return false;
   }
-  segmentScan(scan, points_, parameters_.segmentation, diagnostics_.segmentation);
+  if (segmentation)
+    diagnostics_.segmentation = *segmentation;
+  else
+    segmentScan(scan, points_, parameters_.segmentation, diagnostics_.segmentation);
   return true;
 }
 

@@ -48,6 +48,9 @@ const MovedReturns& MovedReturnDetector::detect(const PolarScan& scan, const Pol
   if (!other_pose.allFinite() || !covariance.allFinite())
     throw std::invalid_argument("moved-return detection: the pose or its covariance is not finite");
   result_ = MovedReturns();
+  segmentation_.segments.clear();  // made by decidePerSegment where a return moved
+  segmentation_.breakpoint.clear();
+  segmentation_.segment_index.clear();
   classifyReturns(scan, other, other_pose, covariance);
   decidePerSegment(scan, other);
   return result_;

@@ -171,6 +171,32 @@ TEST(CurvatureFunction, AllFourQuadrantsAndWrappedGradient) {
   EXPECT_NEAR(wrapAngle(3 * M_PI / 2), -M_PI / 2, 1e-12);
 }
 
+TEST(CurvatureFunction, FlaggedBeamsGetTheFullFunctionsValuesAndNothingElse) {
+  // A wavy wall of 60 points in two segments; beams flagged here and there, the last of a segment among them.
+  ScanPoints p;
+  for (int i = 0; i < 60; ++i) p.emplace_back(0.1 * i, 0.05 * std::sin(0.7 * i) + (i >= 30 ? 1.0 : 0.0));
+  ScanSegmentation s;
+  s.segments = {{0, 29}, {30, 59}};
+  s.segment_index.resize(60);
+  for (int i = 0; i < 60; ++i) s.segment_index[i] = i < 30 ? 0 : 1;
+  CurvatureFunction full, part;
+  computeCurvatureFunction(p, s, 0.01, full);
+  std::vector<std::uint8_t> flags(60, 0);
+  for (const int i : {3, 4, 17, 29, 41}) flags[i] = 1;
+  computeCurvatureFunction(p, s, 0.01, part, &flags);
+  for (std::size_t i = 0; i < 60; ++i) {
+    if (flags[i]) {
+      EXPECT_EQ(part.value[i], full.value[i]) << "beam " << i;
+      EXPECT_EQ(part.maximum_length[i], full.maximum_length[i]) << "beam " << i;
+    } else if (i != 28) {  // 28 serves g_29 = g_28
+      EXPECT_TRUE(std::isnan(part.value[i])) << "beam " << i;
+    }
+    EXPECT_EQ(part.arc_length[i], full.arc_length[i]) << "beam " << i;
+  }
+  flags.pop_back();
+  EXPECT_THROW(computeCurvatureFunction(p, s, 0.01, part, &flags), std::invalid_argument);
+}
+
 TEST(CurvatureFunction, DirectionAngleMatchesAtan2) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -364,7 +390,7 @@ TEST(Interpolation, CartesianEq21And22) {
 
 TEST(Interpolation, StraightChainLandsOnTheRightNeighbour) {
   // d = 4 over l + 1 = 4 gaps: steps of 1 (the paper's d / l_d = 4/3 would end beam ie on beam ie+1).
-  const double directions[4] = {0, 0, 0, 0};
+  const Eigen::Vector2d directions[4] = {{1, 0}, {1, 0}, {1, 0}, {1, 0}};
   Eigen::Vector2d out[3];
   EXPECT_NEAR(reconstructChain({0, 0}, {4, 0}, directions, 3, out), 0.0, 1e-12);
   for (int k = 0; k < 3; ++k) {
@@ -376,7 +402,7 @@ TEST(Interpolation, StraightChainLandsOnTheRightNeighbour) {
 TEST(Interpolation, CurvedChainIsClosedOntoTheRightNeighbour) {
   // d = 2, one point, step 1: 45 deg up then 45 deg down ends at (sqrt 2, 0), 2 - sqrt 2 short; the
   // similarity about the left point scales by sqrt 2 and puts the point at (1, 1).
-  const double directions[2] = {M_PI / 4, -M_PI / 4};
+  const Eigen::Vector2d directions[2] = {{M_SQRT1_2, M_SQRT1_2}, {M_SQRT1_2, -M_SQRT1_2}};
   Eigen::Vector2d out[1];
   EXPECT_NEAR(reconstructChain({0, 0}, {2, 0}, directions, 1, out), 2.0 - std::sqrt(2.0), 1e-12);
   EXPECT_NEAR(out[0].x(), 1.0, 1e-12);
@@ -392,7 +418,7 @@ TEST(Interpolation, PolynomialFallsBackToLinearWithoutTwoNeighboursEachSide) {
   computeCurvatureFunction(p, s, 0.01, c);
   const std::vector<std::uint8_t> target{0, 1, 1, 1, 0, 0};
   const RunContext context{p, c, s, target, 0.01, 0.5};
-  std::vector<double> scratch;
+  std::vector<Eigen::Vector2d> scratch;
   Eigen::Vector2d out[3];
   const RunRestoration r = restoreRun(context, 1, 3, Interpolation::kPolynomial, scratch, out);
   EXPECT_EQ(r.used, Interpolation::kLinear);
@@ -411,7 +437,7 @@ TEST(Interpolation, PolynomialFollowsACubicCurvatureFunction) {
   computeCurvatureFunction(p, s, 0.01, c);
   const std::vector<std::uint8_t> target{0, 0, 0, 1, 1, 1, 0, 0, 0};
   const RunContext context{p, c, s, target, 0.01, 0.5};
-  std::vector<double> scratch;
+  std::vector<Eigen::Vector2d> scratch;
   Eigen::Vector2d out[3];
   const RunRestoration r = restoreRun(context, 3, 5, Interpolation::kPolynomial, scratch, out);
   EXPECT_EQ(r.used, Interpolation::kPolynomial);
@@ -433,7 +459,7 @@ TEST(Interpolation, PolynomialFallsBackToLinearWhenTwoSamplesShareTheirPlace) {
   ASSERT_EQ(forwardCurvature(s, c, 7).position, forwardCurvature(s, c, 8).position);
   const std::vector<std::uint8_t> target{0, 0, 0, 0, 1, 1, 1, 0, 0};
   const RunContext context{p, c, s, target, 0.01, 0.5};
-  std::vector<double> scratch;
+  std::vector<Eigen::Vector2d> scratch;
   Eigen::Vector2d out[3];
   const RunRestoration r = restoreRun(context, 4, 6, Interpolation::kPolynomial, scratch, out);
   EXPECT_EQ(r.used, Interpolation::kLinear);
@@ -455,7 +481,7 @@ TEST(Interpolation, ChainFromTwoDifferentSurfacesFallsBackToCartesian) {
   computeCurvatureFunction(p, s, 0.01, c);
   const std::vector<std::uint8_t> target{0, 0, 0, 1, 1, 0, 0, 0};
   const RunContext context{p, c, s, target, 0.01, 0.5};
-  std::vector<double> scratch;
+  std::vector<Eigen::Vector2d> scratch;
   Eigen::Vector2d out[2];
   const RunRestoration r = restoreRun(context, 3, 4, Interpolation::kLinear, scratch, out);
   EXPECT_GT(r.closure_error, 0.5);

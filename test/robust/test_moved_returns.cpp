@@ -78,6 +78,36 @@ TEST(MovedReturns, LegsAtThreeMetresAreTargetsThoughTooSmallForEquation13) {
                   .targets.empty());
 }
 
+TEST(MovedReturns, TheRestorerTakesTheDetectorsSegmentationAndRestoresTheSame) {
+  const Scene room = test::roomScene();
+  Scene with_person = room;
+  test::addPerson(with_person, {3.0, 0.5});
+  const RangeSensor sensor = sensor181();
+  const PolarScan reference = simulation::castScan(with_person, kReferencePose, sensor);
+  const PolarScan current = simulation::castScan(room, kCurrentPose, sensor);
+  MovedReturnDetector detector;
+  const MovedReturns moved =
+      detector.detect(reference, current, relative(kReferencePose, kCurrentPose), Eigen::Matrix3d::Zero());
+  ASSERT_FALSE(moved.targets.empty());
+  ScanRestorer own, shared;
+  const ScanPoints expected = own.restore(reference, moved.targets);
+  const ScanPoints& got = shared.restore(reference, moved.targets, detector.getSegmentation());
+  ASSERT_EQ(got.size(), expected.size());
+  std::size_t restored = 0;
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    restored += own.getDiagnostics().restored[i];
+    for (int c = 0; c < 2; ++c)
+      if (!(std::isnan(got[i][c]) && std::isnan(expected[i][c]))) EXPECT_EQ(got[i][c], expected[i][c]) << "beam " << i;
+  }
+  EXPECT_GT(restored, 0u);
+  EXPECT_EQ(shared.getDiagnostics().restored, own.getDiagnostics().restored);
+  // Nothing moved: no segmentation is left over from the scan before, and a wrong one is refused.
+  ASSERT_TRUE(detector.detect(current, reference, relative(kCurrentPose, kReferencePose), Eigen::Matrix3d::Zero())
+                  .targets.empty());
+  EXPECT_TRUE(detector.getSegmentation().segment_index.empty());
+  EXPECT_THROW(shared.restore(reference, moved.targets, detector.getSegmentation()), std::invalid_argument);
+}
+
 TEST(MovedReturns, APersonTouchingTheWallComesOffTheWall) {
   Scene room = test::roomScene();
   Scene with_person = room;

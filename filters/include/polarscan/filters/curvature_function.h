@@ -33,8 +33,11 @@ struct CurvatureFunction {
   * g_N = g_{N-1}). Eq. (11)'s sums telescope: g_i = atan2(y_{i+v} - y_i, x_{i+v} - x_i).
   * Runs in O(N): the chain end i + v_i never decreases with i (triangle inequality).
   * \param length_tolerance U [m]; > 0.
-  * \param only when given (one flag per segment), only the flagged segments are computed; the others keep
-  *        v = 0, g = NaN, theta = 0 and s = 0 (the restoration of given targets needs only theirs).
+  * \param only when given (one flag per beam), v and g are computed at the flagged beams only, s over the
+  *        segments that hold one, and theta nowhere: elsewhere v = 0, g = NaN, theta = 0 and s = 0. The
+  *        restoration of given targets reads g beside its targets only. The flagged values are the same
+  *        as those of the full function.
+  * \throws std::invalid_argument for U out of range, or flags whose count is not the number of points.
   */
 void computeCurvatureFunction(const ScanPoints& points, const ScanSegmentation& segmentation,
                               double length_tolerance, CurvatureFunction& out,

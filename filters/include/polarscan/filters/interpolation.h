@@ -47,8 +47,8 @@ Eigen::Vector2d cartesianLinear(const Eigen::Vector2d& left, const Eigen::Vector
 
 /** \brief Eqs. (16)-(18): rebuilds the l points of a target from restored curvature values.
   *
-  * `directions` holds the l + 1 step directions from is-1 to ie+1 [rad]; point k is point k-1 moved by
-  * the step along directions[k-1]. The paper's Eq. (17) steps along g^res_{k-1}; restoreRun evaluates
+  * `steps` holds the l + 1 unit step directions (cos, sin) from is-1 to ie+1; point k is point k-1 moved by
+  * the step along steps[k-1]. The paper's Eq. (17) steps along g^res_{k-1}; restoreRun evaluates
   * g^res at the step's middle, k - 1/2, where a chord of the surface is parallel to the tangent. The paper's step d / l_d makes the l-th point (beam ie) land where beam ie+1
   * is on a straight wall, one step short of the gaps there are (l + 1 gaps between is-1 and ie+1); we use
   * d / (l + 1), so a straight chain ends exactly on `right`. For curved g^res the chain's virtual end
@@ -56,7 +56,7 @@ Eigen::Vector2d cartesianLinear(const Eigen::Vector2d& left, const Eigen::Vector
   * uniform scale about `left`) that sends its virtual end onto `right`, so the restored points join both
   * neighbours. Returns the distance between the virtual end and `right` before that correction [m].
   */
-double reconstructChain(const Eigen::Vector2d& left, const Eigen::Vector2d& right, const double* directions,
+double reconstructChain(const Eigen::Vector2d& left, const Eigen::Vector2d& right, const Eigen::Vector2d* steps,
                         std::size_t l, Eigen::Vector2d* out);
 
 /** \brief What restoreRun needs to know about the scan. */
@@ -95,8 +95,8 @@ struct RunRestoration {
   * static surface and are used as they are (forwardCurvature). A side without a backward value takes g
   * of Eq. (11). Every value sits at its chord's middle (CurvatureSample) and each step direction is
   * evaluated at the step's middle.
-  * `out` receives ie - is + 1 points; `scratch` is reused to avoid allocations. */
+  * `out` receives ie - is + 1 points; `scratch` (the unit step directions) is reused to avoid allocations. */
 RunRestoration restoreRun(const RunContext& context, std::size_t is, std::size_t ie, Interpolation method,
-                          std::vector<double>& scratch, Eigen::Vector2d* out);
+                          std::vector<Eigen::Vector2d>& scratch, Eigen::Vector2d* out);
 
 }  // namespace polarscan

@@ -59,6 +59,14 @@ class ScanRestorer {
     * \throws as restore(), and std::invalid_argument for targets off the scan or out of order. */
   const ScanPoints& restore(const PolarScan& scan, const std::vector<RestorationTarget>& targets);
 
+  /** \brief As restore(scan, targets), with the scan's segmentation already made by the caller with this
+    * restorer's getParameters().segmentation (MovedReturnDetector::getSegmentation() where the two agree),
+    * so that it is not made twice.
+    * \throws as restore(scan, targets), and std::invalid_argument where `segmentation` does not have one
+    * index per beam. */
+  const ScanPoints& restore(const PolarScan& scan, const std::vector<RestorationTarget>& targets,
+                            const ScanSegmentation& segmentation);
+
   /** \brief Records that a scan was passed through without restore(): empty diagnostics with `note`. */
   void passThrough(const std::string& note);
 
@@ -66,9 +74,11 @@ class ScanRestorer {
   const RestorationDiagnostics& getDiagnostics() const { return diagnostics_; }
 
  private:
-  /** Validates, converts the scan to points and segments it (the curvature function is the caller's);
-    * false when it is passed through (< 3 returns). */
-  bool prepare(const PolarScan& scan);
+  /** Validates, converts the scan to points and segments it (or takes `segmentation`; the curvature
+    * function is the caller's); false when it is passed through (< 3 returns). */
+  bool prepare(const PolarScan& scan, const ScanSegmentation* segmentation = nullptr);
+  const ScanPoints& restoreGiven(const PolarScan& scan, const std::vector<RestorationTarget>& targets,
+                                 const ScanSegmentation* segmentation);
   /** Marks diagnostics_.targets and restores their runs. */
   void restoreTargets(std::size_t beam_count);
   void markTargets(std::size_t beam_count);
@@ -103,8 +113,8 @@ class ScanRestorer {
   ScanPoints output_;
   ScanPoints polyline_;
   std::vector<std::uint8_t> is_target_;
-  std::vector<std::uint8_t> segment_needed_;  // per segment: its curvature function is needed
-  std::vector<double> scratch_;
+  std::vector<std::uint8_t> beam_needed_;  // per beam: its curvature value is needed
+  std::vector<Eigen::Vector2d> scratch_;
   std::vector<RestorationRun> split_runs_;  // the runs after splitting (swapped into diagnostics_)
   std::vector<double> crossings_;  // range of each run beam's crossing with the restored surface, NaN: none
 };

@@ -34,6 +34,10 @@ struct SegmentationParameters {
 
   /** \brief Throws std::invalid_argument naming the first parameter out of range. */
   void validate(double angle_increment) const;
+
+  bool operator==(const SegmentationParameters& o) const {
+    return method == o.method && lambda == o.lambda && sigma == o.sigma && distance == o.distance;
+  }
 };
 
 /** \brief A segment: the beams first..last (inclusive), all with a return, no breakpoint inside. */

@@ -99,6 +99,9 @@ class MovedReturnDetector {
                              const Eigen::Matrix3d& covariance);
 
   const MovedReturns& getResult() const { return result_; }
+  /** \brief The segmentation (Section 3.1, with getParameters().segmentation) of the last detect()'s scan;
+    * made only where a return moved, so that it has targets (else empty). */
+  const ScanSegmentation& getSegmentation() const { return segmentation_; }
 
  private:
   void classifyReturns(const PolarScan& scan, const PolarScan& other, const Eigen::Vector3d& other_pose,

@@ -145,9 +145,11 @@ class RobustScanMatching : public pcl::Registration<PointSource, PointTarget, fl
     * state; returns whether it converged. */
   bool runMatcher(const typename PointCloudSource::ConstPtr& source, const typename PointCloudTarget::ConstPtr& target,
                   const Eigen::Vector3d& guess, std::string& reason);
-  /** \brief `scan` with `moved`'s targets removed or restored, as a cloud of one point per beam. */
+  /** \brief `scan` with `moved`'s targets removed or restored, as a cloud of one point per beam; `detector` found
+    * them and holds the scan's segmentation, which the restorer reuses where both segment alike. */
   template <typename PointT>
-  void clean(const PolarScan& scan, const MovedReturns& moved, ScanRestorer& restorer, pcl::PointCloud<PointT>& out);
+  void clean(const PolarScan& scan, const MovedReturns& moved, const MovedReturnDetector& detector,
+             ScanRestorer& restorer, pcl::PointCloud<PointT>& out);
   /** \brief The cloud the matcher sees: as is for PolarScanMatching, else without NaN points. */
   template <typename PointT>
   typename pcl::PointCloud<PointT>::ConstPtr matcherInput(const typename pcl::PointCloud<PointT>::ConstPtr& cloud) const;
@@ -163,7 +165,7 @@ class RobustScanMatching : public pcl::Registration<PointSource, PointTarget, fl
   PolarScan source_scan_;
   PolarScan target_scan_;
   BeamTable beams_;
-  MovedReturnDetector detector_;
+  MovedReturnDetector target_detector_, source_detector_;  // one per scan: each keeps its scan's segmentation
   ScanRestorer source_restorer_;
   ScanRestorer target_restorer_;
   MovedReturns source_moved_;

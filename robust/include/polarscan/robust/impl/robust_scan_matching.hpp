@@ -104,7 +104,8 @@ bool RobustScanMatching<PointSource, PointTarget>::runMatcher(const typename Poi
 template <typename PointSource, typename PointTarget>
 template <typename PointT>
 void RobustScanMatching<PointSource, PointTarget>::clean(const PolarScan& scan, const MovedReturns& moved,
-                                                         ScanRestorer& restorer, pcl::PointCloud<PointT>& out) {
+                                                         const MovedReturnDetector& detector, ScanRestorer& restorer,
+                                                         pcl::PointCloud<PointT>& out) {
   const std::size_t n = scan.ranges.size();
   out.clear();
   out.resize(n);
@@ -118,7 +119,9 @@ void RobustScanMatching<PointSource, PointTarget>::clean(const PolarScan& scan, 
     out[i].z = std::isfinite(x) ? 0.0f : nan;
   };
   if (config_.handling == MovedTargetHandling::kRestore) {
-    const ScanPoints& restored = restorer.restore(scan, moved.targets);
+    const bool shared = !moved.targets.empty() && config_.detection.segmentation == config_.restoration.segmentation;
+    const ScanPoints& restored = shared ? restorer.restore(scan, moved.targets, detector.getSegmentation())
+                                        : restorer.restore(scan, moved.targets);
     for (std::size_t i = 0; i < n; ++i) set(i, restored[i].x(), restored[i].y());
     const RestorationDiagnostics& d = restorer.getDiagnostics();
     for (const RestorationTarget& t : moved.targets)  // runs the interpolation could not restore: removed
@@ -163,7 +166,8 @@ void RobustScanMatching<PointSource, PointTarget>::computeTransformation(PointCl
     config_.validate(target_scan_.geometry.angle_increment);
     source_restorer_.setParameters(config_.restoration);
     target_restorer_.setParameters(config_.restoration);
-    detector_.setParameters(config_.detection);
+    target_detector_.setParameters(config_.detection);
+    source_detector_.setParameters(config_.detection);
     std::string reason;
     converged_ = runMatcher(input_, target_, pose_, reason);
     if (!converged_) failure_ = "first match: " + reason;
@@ -178,9 +182,9 @@ void RobustScanMatching<PointSource, PointTarget>::computeTransformation(PointCl
       const auto cleaningDone = [&]() {
         cleaning_us_ += std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - cleaning_start).count();
       };
-      const MovedReturns target_moved = detector_.detect(target_scan_, source_scan_, pose_, covariance_);
-      const MovedReturns source_moved =
-          detector_.detect(source_scan_, target_scan_, inversePlanarPose(pose_), covariance_);
+      const MovedReturns& target_moved = target_detector_.detect(target_scan_, source_scan_, pose_, covariance_);
+      const MovedReturns& source_moved =
+          source_detector_.detect(source_scan_, target_scan_, inversePlanarPose(pose_), covariance_);
       const auto same = [](const MovedReturns& a, const MovedReturns& b) {
         if (a.targets.size() != b.targets.size()) return false;
         for (std::size_t k = 0; k < a.targets.size(); ++k)
@@ -193,8 +197,8 @@ void RobustScanMatching<PointSource, PointTarget>::computeTransformation(PointCl
       }
       target_moved_ = target_moved;
       source_moved_ = source_moved;
-      clean(target_scan_, target_moved_, target_restorer_, *clean_target_);
-      clean(source_scan_, source_moved_, source_restorer_, *clean_source_);
+      clean(target_scan_, target_moved_, target_detector_, target_restorer_, *clean_target_);
+      clean(source_scan_, source_moved_, source_detector_, source_restorer_, *clean_source_);
       cleaningDone();
       ++rematches_;
       if (runMatcher(clean_source_, clean_target_, pose_, reason)) {
