@@ -87,11 +87,11 @@ void MovedReturnDetector::classifyReturns(const PolarScan& scan, const PolarScan
     const double margin2 = k2 * (noise + rho * rho * sigma_theta);
     const double margin = margin2 > min_margin2 ? std::sqrt(margin2) : parameters_.min_margin;
     bool all_beyond = true, any_near = false;
-    for (long j = static_cast<long>(start); j < static_cast<long>(start) + k; ++j) {
+    for (long j = static_cast<long>(start); j < static_cast<long>(start) + k && (all_beyond || !any_near); ++j) {
       const double r = other.ranges[static_cast<std::size_t>(j)];  // NaN: no return, no evidence
       all_beyond = all_beyond && r > rho + margin;
       any_near = any_near || std::abs(r - rho) <= margin;
-    }
+    }  // a near neighbour settles both: the return is not moved, and it is static
     if (all_beyond) {
       evidence = ReturnEvidence::kMoved;
       ++result_.moved_count;
