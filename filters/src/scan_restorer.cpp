@@ -43,10 +43,25 @@ const ScanPoints& ScanRestorer::restore(const PolarScan& scan, const std::vector
 
 const ScanPoints& ScanRestorer::restore(const PolarScan& scan, const std::vector<RestorationTarget>& targets,
                                         const ScanSegmentation& segmentation) {
-  if (segmentation.segment_index.size() != scan.ranges.size() || segmentation.breakpoint.size() != scan.ranges.size())
+  const std::size_t n = scan.ranges.size();
+  if (segmentation.segment_index.size() != n || segmentation.breakpoint.size() != n)
     throw std::invalid_argument("restoration: the given segmentation has " +
                                 std::to_string(segmentation.segment_index.size()) + " beams for a " +
-                                std::to_string(scan.ranges.size()) + "-beam scan");
+                                std::to_string(n) + "-beam scan");
+  const auto& segments = segmentation.segments;
+  for (std::size_t k = 0; k < segments.size(); ++k)
+    if (segments[k].first > segments[k].last || segments[k].last >= n ||
+        (k > 0 && segments[k].first <= segments[k - 1].last))
+      throw std::invalid_argument("restoration: segment " + std::to_string(k) + " of the given segmentation (beams " +
+                                  std::to_string(segments[k].first) + "-" + std::to_string(segments[k].last) +
+                                  ") is off the scan or not after the previous one");
+  const int count = static_cast<int>(segments.size());
+  const auto named = std::find_if(segmentation.segment_index.begin(), segmentation.segment_index.end(),
+                                  [count](int s) { return s < -1 || s >= count; });
+  if (named != segmentation.segment_index.end())
+    throw std::invalid_argument("restoration: beam " + std::to_string(named - segmentation.segment_index.begin()) +
+                                " of the given segmentation names segment " + std::to_string(*named) + " of " +
+                                std::to_string(count));
   return restoreGiven(scan, targets, &segmentation);
 }
 

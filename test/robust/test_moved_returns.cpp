@@ -106,6 +106,16 @@ TEST(MovedReturns, TheRestorerTakesTheDetectorsSegmentationAndRestoresTheSame) {
                   .targets.empty());
   EXPECT_TRUE(detector.getSegmentation().segment_index.empty());
   EXPECT_THROW(shared.restore(reference, moved.targets, detector.getSegmentation()), std::invalid_argument);
+  ScanPoints points;
+  toScanPoints(reference, points);
+  ScanSegmentation broken;
+  segmentScan(reference, points, ScanRestorer().getParameters().segmentation, broken);  // the right sizes
+  ASSERT_FALSE(broken.segments.empty());
+  broken.segments.back().last = reference.ranges.size();  // one beam past the scan
+  EXPECT_THROW(shared.restore(reference, moved.targets, broken), std::invalid_argument);
+  broken.segments.back().last = broken.segments.back().first;
+  broken.segment_index.front() = static_cast<int>(broken.segments.size());  // no such segment
+  EXPECT_THROW(shared.restore(reference, moved.targets, broken), std::invalid_argument);
 }
 
 TEST(MovedReturns, APersonTouchingTheWallComesOffTheWall) {

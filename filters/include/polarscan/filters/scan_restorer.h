@@ -63,7 +63,7 @@ class ScanRestorer {
     * restorer's getParameters().segmentation (MovedReturnDetector::getSegmentation() where the two agree),
     * so that it is not made twice.
     * \throws as restore(scan, targets), and std::invalid_argument where `segmentation` does not have one
-    * index per beam. */
+    * index per beam, a segment lies off the scan or out of order, or an index names no segment. */
   const ScanPoints& restore(const PolarScan& scan, const std::vector<RestorationTarget>& targets,
                             const ScanSegmentation& segmentation);
 
