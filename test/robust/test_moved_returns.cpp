@@ -55,13 +55,27 @@ void expectTargetsAre(const std::set<std::size_t>& targets, const std::vector<st
 const Pose2 kReferencePose{0.0, 0.0, 0.0};
 const Pose2 kCurrentPose{0.2, -0.1, 3.0 * test::kDeg};
 
+/** The room with a person 3 m ahead in the reference scan only (the person walked away), both scans cast. */
+struct PersonWalkedAway {
+  Scene room = test::roomScene();
+  Scene with_person = withPerson(room);
+  RangeSensor sensor = sensor181();
+  PolarScan reference = simulation::castScan(with_person, kReferencePose, sensor);
+  PolarScan current = simulation::castScan(room, kCurrentPose, sensor);
+
+  static Scene withPerson(Scene scene) {
+    test::addPerson(scene, {3.0, 0.5});
+    return scene;
+  }
+};
+
 TEST(MovedReturns, LegsAtThreeMetresAreTargetsThoughTooSmallForEquation13) {
-  const Scene room = test::roomScene();
-  Scene with_person = room;
-  test::addPerson(with_person, {3.0, 0.5});  // in the reference only: the person walked away
-  const RangeSensor sensor = sensor181();
-  const PolarScan reference = simulation::castScan(with_person, kReferencePose, sensor);
-  const PolarScan current = simulation::castScan(room, kCurrentPose, sensor);
+  const PersonWalkedAway scene;
+  const Scene& room = scene.room;
+  const Scene& with_person = scene.with_person;
+  const RangeSensor& sensor = scene.sensor;
+  const PolarScan& reference = scene.reference;
+  const PolarScan& current = scene.current;
   MovedReturnDetector detector;
   const MovedReturns& moved =
       detector.detect(reference, current, relative(kReferencePose, kCurrentPose), Eigen::Matrix3d::Zero());
@@ -79,12 +93,9 @@ TEST(MovedReturns, LegsAtThreeMetresAreTargetsThoughTooSmallForEquation13) {
 }
 
 TEST(MovedReturns, TheRestorerTakesTheDetectorsSegmentationAndRestoresTheSame) {
-  const Scene room = test::roomScene();
-  Scene with_person = room;
-  test::addPerson(with_person, {3.0, 0.5});
-  const RangeSensor sensor = sensor181();
-  const PolarScan reference = simulation::castScan(with_person, kReferencePose, sensor);
-  const PolarScan current = simulation::castScan(room, kCurrentPose, sensor);
+  const PersonWalkedAway scene;
+  const PolarScan& reference = scene.reference;
+  const PolarScan& current = scene.current;
   MovedReturnDetector detector;
   const MovedReturns moved =
       detector.detect(reference, current, relative(kReferencePose, kCurrentPose), Eigen::Matrix3d::Zero());
@@ -96,8 +107,11 @@ TEST(MovedReturns, TheRestorerTakesTheDetectorsSegmentationAndRestoresTheSame) {
   std::size_t restored = 0;
   for (std::size_t i = 0; i < got.size(); ++i) {
     restored += own.getDiagnostics().restored[i];
-    for (int c = 0; c < 2; ++c)
-      if (!(std::isnan(got[i][c]) && std::isnan(expected[i][c]))) EXPECT_EQ(got[i][c], expected[i][c]) << "beam " << i;
+    for (int c = 0; c < 2; ++c) {
+      if (!(std::isnan(got[i][c]) && std::isnan(expected[i][c]))) {
+        EXPECT_EQ(got[i][c], expected[i][c]) << "beam " << i;
+      }
+    }
   }
   EXPECT_GT(restored, 0u);
   EXPECT_EQ(shared.getDiagnostics().restored, own.getDiagnostics().restored);

@@ -35,6 +35,7 @@ struct SegmentationParameters {
   /** \brief Throws std::invalid_argument naming the first parameter out of range. */
   void validate(double angle_increment) const;
 
+  /** \brief Same method and values: two segmentations made with them are the same. */
   bool operator==(const SegmentationParameters& o) const {
     return method == o.method && lambda == o.lambda && sigma == o.sigma && distance == o.distance;
   }
