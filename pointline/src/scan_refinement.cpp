@@ -1,5 +1,6 @@
 #include <polarscan/pointline/scan_refinement.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -141,7 +142,19 @@ Refinement refineScan(const LineField& map, const std::vector<Eigen::Vector2d>& 
   }
   const double sigma2 = eq.weighted_squares / std::max(eq.weights - 3.0, 1.0);
   Eigen::Matrix3d covariance = sigma2 * eq.h.inverse();
-  if (!covariance.allFinite()) covariance = Eigen::Matrix3d::Identity();
+  // Along a degenerate direction the inverse of the nearly singular equations is rounding noise, and can be
+  // indefinite (a closure's covariance of -2.7e6 m^2 on the Radish freiburg-campus log). There the
+  // covariance is taken in the eigenbasis with the eigenvalue raised to degeneracy_ratio of the largest:
+  // positive definite, and as wide as the equations allow.
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> final_eig(eq.h);
+  const Eigen::Vector3d values = final_eig.eigenvalues();
+  const double largest = values.maxCoeff();
+  const double floor = std::max(config.degeneracy_ratio, 1e-9) * largest;
+  if (largest > 0.0 && !(values.minCoeff() > floor)) {
+    const Eigen::Matrix3d& v = final_eig.eigenvectors();
+    covariance = sigma2 * v * values.cwiseMax(floor).cwiseInverse().asDiagonal() * v.transpose();
+  }
+  if (!covariance.allFinite() || !(largest > 0.0)) covariance = Eigen::Matrix3d::Identity();
   out.pose = pose;
   out.covariance = covariance;
   out.converged = true;

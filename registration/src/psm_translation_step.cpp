@@ -94,6 +94,10 @@ TranslationStep estimateTranslation(const TranslationRows& rows, const Resampled
   const double* h0 = use_normals ? rows.nx.data() : rows.ux.data();
   const double* h1 = use_normals ? rows.ny.data() : rows.uy.data();
   const double* scale = use_normals ? rows.incidence.data() : rows.one.data();
+  // With normal rows, a beam without a usable normal stays out, as it stays out of the covariance
+  // (evaluateMatch): its range difference is no distance to a surface, and on real scans such beams (the
+  // short segments of far walls at 1 deg) pulled the estimate along corridors.
+  const double* enters = use_normals ? rows.normal_row.data() : rows.one.data();
   // Upper triangle of H^T W H and H^T W e. Branch-free over all beams (unused ones get weight 0) so that
   // the loop vectorises; with bearing rows the rotation column is computed but not used.
   WeightedOuterSum a;
@@ -107,7 +111,7 @@ TranslationStep estimateTranslation(const TranslationRows& rows, const Resampled
     common += both;
     used += use;
     const double d = use ? dr : 0.0f;
-    const double w = c / (d * d + c) * (use ? 1.0 : 0.0);
+    const double w = c / (d * d + c) * (use ? enters[j] : 0.0);
     // Perpendicular distance (n . u) dr = n . (dt + dtheta perp(p - t)), p the reference point.
     const double e = d * scale[j];
     const double h2 = h0[j] * -(rows.py[j] - position.y()) + h1[j] * (rows.px[j] - position.x());

@@ -6,6 +6,7 @@
 #include <queue>
 #include <stdexcept>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 #include <polarscan/common/parameter_range.h>
@@ -19,6 +20,7 @@ void require(bool ok, const char* name, double value, const char* range) {
 }
 double largestTranslationSigma(const Eigen::Matrix3d& covariance) {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(covariance.topLeftCorner<2, 2>());
+  if (!covariance.allFinite()) return std::numeric_limits<double>::infinity();
   return std::sqrt(std::max(0.0, eig.eigenvalues().maxCoeff()));
 }
 }  // namespace
@@ -259,7 +261,7 @@ bool LoopClosureDetector::verify(const std::vector<Keyframe>& keyframes, std::si
   if (!m.converged && !by_map) return reject(stats_.not_converged);
   if (!by_map && !(m.mean_residual <= config_.max_mean_residual)) return reject(stats_.residual);
   if (!by_map && static_cast<double>(m.used_bearings) < config_.min_overlap * valid) return reject(stats_.overlap);
-  if (largestTranslationSigma(m.covariance) > config_.max_sigma_translation) return reject(stats_.covariance);
+  if (!(largestTranslationSigma(m.covariance) <= config_.max_sigma_translation)) return reject(stats_.covariance);
   const double t = config_.min_sigma_translation, r = config_.min_sigma_rotation;
   const auto floored = [&](const Eigen::Matrix3d& c) -> Eigen::Matrix3d {
     return c + diagonalCovariance(t, r);
@@ -275,6 +277,8 @@ bool LoopClosureDetector::verify(const std::vector<Keyframe>& keyframes, std::si
     ++stats_.refined;
     match_covariance = floored(m.covariance);
   }
+  // The pose graph takes positive definite covariances only (a refinement along a degenerate direction).
+  if (Eigen::LLT<Eigen::Matrix3d>(match_covariance).info() != Eigen::Success) return reject(stats_.covariance);
   closure.constraint = {from, to, m.pose, match_covariance, true};
   closure.mean_residual = m.mean_residual;
   closure.mahalanobis = d2;

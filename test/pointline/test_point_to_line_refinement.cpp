@@ -2,9 +2,11 @@
 // from a close guess, the guess kept where the scans cannot tell poses apart, failures that say so.
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 #include <vector>
 
+#include <Eigen/Cholesky>
 #include <gtest/gtest.h>
 
 #include <pcl/point_types.h>
@@ -14,6 +16,7 @@
 #include <polarscan/common/scan_cloud.h>
 #include <polarscan/pointline/point_to_line_refinement.h>
 #include <polarscan/pointline/scan_lines.h>
+#include <polarscan/pointline/scan_refinement.h>
 #include <polarscan/simulation/ray_caster.h>
 
 #include "../test_scenes.h"
@@ -130,6 +133,30 @@ TEST(PointToLineRefinement, KeepsTheGuessWhereTheMatcherSlidAlongACorridor) {
   ASSERT_TRUE(refine.hasConverged());
   EXPECT_LT(std::abs(across.y() - truth.y()), 0.01);
   EXPECT_FALSE(refine.startedFromGuess());
+}
+
+/** Two walls y = +-1 with exact normals: a corridor nothing constrains along its axis. */
+class CorridorLines : public LineField {
+ public:
+  std::optional<MapLine> line(const Eigen::Vector2d& p) const override {
+    if (std::abs(std::abs(p.y()) - 1.0) > 0.1) return std::nullopt;
+    return MapLine{{p.x(), p.y() > 0 ? 1.0 : -1.0}, {0.0, 1.0}, 100};
+  }
+};
+
+TEST(PointToLineRefinement, CovarianceOfADegenerateCorridorIsPositiveDefiniteAndOpenAlongTheAxis) {
+  // The equations are singular along the axis. The pose graph takes positive definite covariances only;
+  // this one must also be wide along the axis and as tight across it as the walls' 5 mm scatter makes it.
+  std::vector<Eigen::Vector2d> points;
+  for (int i = -100; i <= 100; ++i)
+    for (const double wall : {-1.0, 1.0}) points.emplace_back(0.05 * i, wall + (i % 2 ? 0.005 : -0.005));
+  const Refinement r = refineScan(CorridorLines(), points, Eigen::Vector3d(0.0, 0.003, 0.0), RefinementConfig());
+  ASSERT_TRUE(r.converged) << r.message;
+  EXPECT_GE(r.degenerate_directions, 1u);
+  ASSERT_TRUE(r.covariance.allFinite());
+  EXPECT_EQ(Eigen::LLT<Eigen::Matrix3d>(r.covariance).info(), Eigen::Success);
+  EXPECT_GT(r.covariance(0, 0), 1e2 * r.covariance(1, 1));
+  EXPECT_LT(std::sqrt(r.covariance(1, 1)), 0.005);
 }
 
 TEST(PointToLineRefinement, SaysWhyWhenNothingConvergesAndKeepsAConvergedMatch) {

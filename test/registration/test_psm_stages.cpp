@@ -349,6 +349,32 @@ TEST(PsmTranslationStep, SurfaceNormalRowsRecoverATranslationAlongACorridor) {
   EXPECT_LT(bearing.correction.x(), 0.5 * 0.3);
 }
 
+TEST(PsmTranslationStep, SurfaceNormalRowsLeaveOutReturnsWithoutANormal) {
+  // A return without a surface normal (a short segment, an isolated far return) has a range difference that
+  // is no distance to a surface: it stays out of the surface-normal system, as it stays out of the
+  // covariance. Its range then cannot move the step.
+  const Scene scene = corridorWithEnds();
+  ReferenceStage reference(preprocessed(scene, {0, 0, 0}, 1));
+  for (std::size_t j = 20; j < 40; ++j) reference.normals[j] = Eigen::Vector2f::Zero();
+  const ResampledScan clean = reference.resample(preprocessed(scene, {0.1, 0.05, 0}, 1), Eigen::Vector3d::Zero());
+  ResampledScan disturbed = clean;
+  std::size_t changed = 0;
+  for (std::size_t j = 20; j < 40; ++j) {
+    if (clean.flags[j] != 0 || !reference.scan.valid[j]) continue;
+    disturbed.range[j] += 0.4f;  // within max_error: a bearing row would use it
+    ++changed;
+  }
+  ASSERT_GT(changed, 10u);
+  const ResidualSelection selection;
+  const TranslationStep a = estimateTranslation(reference.scan, reference.beams, clean, selection, &reference.normals);
+  const TranslationStep b =
+      estimateTranslation(reference.scan, reference.beams, disturbed, selection, &reference.normals);
+  EXPECT_NEAR(a.correction.x(), 0.1, 0.03);
+  EXPECT_DOUBLE_EQ(b.correction.x(), a.correction.x());
+  EXPECT_DOUBLE_EQ(b.correction.y(), a.correction.y());
+  EXPECT_DOUBLE_EQ(b.rotation, a.rotation);
+}
+
 // --- orientation step -----------------------------------------------------------------------------
 
 namespace {

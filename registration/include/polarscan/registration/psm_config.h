@@ -52,9 +52,11 @@ enum class PsmTranslationJacobian {
   /** \brief The exact derivative that Eq. (4) approximates, n_j . dt = (n_j . u_j) dr_j with the reference
     * surface normal n_j and beam direction u_j, solved in perpendicular distance (point-to-line in polar
     * form): rows n_j, right-hand side (n_j . u_j) dr_j, solved jointly with the rotation about the current
-    * sensor (column n_j . perp(p_j - t)). Bearings without a normal, or more than 80 deg from it, keep
-    * kBearing's row. Converges in a few iterations, also in corridors and junctions where kBearing's
-    * alternation crawls. */
+    * sensor (column n_j . perp(p_j - t)). Bearings without a normal, or more than 80 deg from it, stay
+    * out of the system, as they stay out of the covariance (their range difference is no distance to a
+    * surface; as kBearing rows they pulled the estimate along corridors: Radish keyframe pairs within
+    * 5 cm / 1 deg, infinite-corridor 53.4 -> 59.1 %, docs/evaluation.md). Converges in a few iterations,
+    * also in corridors and junctions where kBearing's alternation crawls. */
   kSurfaceNormal,
 };
 

@@ -66,7 +66,8 @@ struct TranslationStep {
   double rotation = 0.0;
   /** \brief Reference bearings where both scans have a usable reading (before the max_error test). */
   std::size_t common = 0;
-  /** \brief Of those, the bearings that entered the system. */
+  /** \brief Of those, the bearings within max_error (with surface-normal rows only those with a normal
+    * enter the system). */
   std::size_t used = 0;
   /** \brief Smallest / largest eigenvalue of H^T W H (0 when nothing was used), before any damping. */
   double condition = 0.0;
@@ -118,9 +119,10 @@ TranslationStep estimateTranslation(const TranslationRows& rows, const Resampled
 
 /** \brief Solves H^T W H (dx, dy) = H^T W dr, dr_j = r_ref,j - r_cur,j, over the usable reference
   * bearings j, with the rows of Eq. (4) H_j = (cos phi_j, sin phi_j); or when `normals` is given (one per
-  * reference beam, (0, 0) where unknown) the exact form in perpendicular distance, rows n_j and
-  * right-hand side (n_j . u_j) dr_j, together with the rotation about the current sensor at `position`
-  * [m, reference frame], column n_j . perp(p_j - position) (see PsmTranslationJacobian::kSurfaceNormal).
+  * reference beam, (0, 0) where unknown) the exact form in perpendicular distance over the bearings with a
+  * normal, rows n_j and right-hand side (n_j . u_j) dr_j, together with the rotation about the current
+  * sensor at `position` [m, reference frame], column n_j . perp(p_j - position) (see
+  * PsmTranslationJacobian::kSurfaceNormal).
   */
 TranslationStep estimateTranslation(const PreprocessedScan& reference, const BeamTable& reference_beams,
                                     const ResampledScan& current, const ResidualSelection& selection,
