@@ -19,8 +19,8 @@ void require(bool ok, const char* name, double value, const char* range) {
   if (!ok) throwOutOfRange("loop closure", name, value, range);
 }
 double largestTranslationSigma(const Eigen::Matrix3d& covariance) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(covariance.topLeftCorner<2, 2>());
   if (!covariance.allFinite()) return std::numeric_limits<double>::infinity();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(covariance.topLeftCorner<2, 2>());
   return std::sqrt(std::max(0.0, eig.eigenvalues().maxCoeff()));
 }
 }  // namespace
